@@ -1,0 +1,199 @@
+"""The collision world: robot geometry, fixed scenery, movable and held objects in one coal model.
+
+Pairs checked (each with its own coal request):
+
+* robot self pairs, filtered (adjacent links, SRDF, pairs touching at home);
+* robot links vs fixed and movable objects (exact contact is a collision), except the robot's
+  mounting links vs the fixed body they stand on;
+* objects vs objects and vs fixed scenery, with a negative security margin of
+  ``contact_tolerance``: resting contact (a can on a table, planks side by side) is not a
+  collision, interpenetration deeper than the tolerance is;
+* a held object is re-parented to the hand joint; it collides with the scene and the arm but
+  not with the hand and fingers holding it.
+
+Two activity masks exist: ``full`` (every pair: validating a whole state) and ``moving`` (only
+pairs with a moving body: what motion planning must re-check, since resting objects cannot
+start colliding with each other while the robot moves).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import coal
+import numpy as np
+import pinocchio as pin
+
+from lamp_pddl.geometry import Pose
+from lamp_pddl.scene import Scene
+from lamp_pddl.shapes import Box, Cylinder, Mesh, Shape
+
+from lamp_pddl.backends.pinocchio.robots import RobotModel
+
+ROBOT, FIXED, MOVABLE = "robot", "fixed", "movable"
+
+
+def se3(p: Pose) -> pin.SE3:
+    return pin.XYZQUATToSE3(np.array(p.position + p.quaternion))
+
+
+def pose_of(m: pin.SE3) -> Pose:
+    return Pose.normalized(m.translation, pin.SE3ToXYZQUAT(m)[3:])
+
+
+def coal_shape(shape: Shape, mesh_base: Path | None = None):
+    if isinstance(shape, Box):
+        return coal.Box(*shape.size)
+    if isinstance(shape, Cylinder):
+        return coal.Cylinder(shape.radius, shape.height)
+    if isinstance(shape, Mesh):
+        path = shape.resolved(mesh_base)
+        if not path.is_file():
+            raise FileNotFoundError(f"mesh file {path} not found")
+        loader = coal.MeshLoader()
+        return loader.load(str(path), np.array(shape.scale))
+    raise TypeError(f"unsupported shape {shape!r}")
+
+
+class CollisionWorld:
+    """Owns the combined geometry model and answers collision queries for pin configurations."""
+
+    def __init__(self, robot: RobotModel, scene: Scene, contact_tolerance: float = 0.002,
+                 mesh_base: Path | None = None):
+        self.robot = robot
+        self.model = robot.model
+        self.data = robot.model.createData()
+        self.contact_tolerance = contact_tolerance
+        gm = pin.GeometryModel()
+        self.kind: list[str] = []
+        self.owner: list[str] = []
+        for g in robot.collision.geometryObjects:
+            gm.addGeometryObject(g)
+            self.kind.append(ROBOT)
+            self.owner.append(g.name.rsplit("_", 1)[0])
+        self.index: dict[str, int] = {}
+        for f in scene.fixed:
+            self.index[f.name] = gm.addGeometryObject(
+                pin.GeometryObject(f.name, 0, 0, se3(f.pose), coal_shape(f.spec.shape, mesh_base)))
+            self.kind.append(FIXED)
+            self.owner.append(f.name)
+        for m in scene.movable:
+            self.index[m.name] = gm.addGeometryObject(
+                pin.GeometryObject(m.name, 0, 0, pin.SE3.Identity(), coal_shape(m.shape)))
+            self.kind.append(MOVABLE)
+            self.owner.append(m.name)
+        self.gmodel = gm
+        n = len(self.kind)
+        pairs: list[tuple[int, int]] = list(robot.self_pairs)
+        for i in range(n):
+            for j in range(i + 1, n):
+                ki, kj = self.kind[i], self.kind[j]
+                if ki == ROBOT and kj == ROBOT:
+                    continue
+                if ki == FIXED and kj == FIXED:
+                    continue
+                if ki == ROBOT and kj == FIXED and gm.geometryObjects[i].parentJoint == 0:
+                    continue  # static robot base vs static scenery
+                pairs.append((i, j))
+        for i, j in pairs:
+            gm.addCollisionPair(pin.CollisionPair(i, j))
+        self.pairs = pairs
+        self.full = gm.createData()
+        self.moving = gm.createData()
+        for k, (i, j) in enumerate(pairs):
+            margin = 0.0 if ROBOT in (self.kind[i], self.kind[j]) else -contact_tolerance
+            for cd in (self.full, self.moving):
+                cd.collisionRequests[k].security_margin = margin
+        self.mount_disabled: set[int] = set()
+        self.held: dict[int, str] = {}  # geometry index -> gripper
+        self._disable_mounting_contacts(robot.to_pin(robot.home))
+        self.refresh_masks()
+
+    # --------------------------------------------------------------------- masks
+    def _disable_mounting_contacts(self, q_home: np.ndarray) -> None:
+        """A fixed-base arm's first links touch the table it stands on: not a collision."""
+        if self.robot.free_base or self.robot.planar_base:
+            return
+        pin.computeCollisions(self.model, self.data, self.gmodel, self.full, q_home, False)
+        for k, (i, j) in enumerate(self.pairs):
+            if self.kind[i] == ROBOT and self.kind[j] == FIXED and self.full.collisionResults[k].isCollision():
+                joint = self.gmodel.geometryObjects[i].parentJoint
+                if self.model.parents[joint] == 0:
+                    self.mount_disabled.add(k)
+
+    def _hand_geoms(self, gripper: str) -> set[int]:
+        joints = self.robot.hand_joints[gripper]
+        return {i for i, g in enumerate(self.gmodel.geometryObjects)
+                if self.kind[i] == ROBOT and g.parentJoint in joints}
+
+    def refresh_masks(self) -> None:
+        hand_block: set[tuple[int, int]] = set()
+        for g, gripper in self.held.items():
+            for h in self._hand_geoms(gripper):
+                hand_block.add((min(g, h), max(g, h)))
+        for k, (i, j) in enumerate(self.pairs):
+            active = k not in self.mount_disabled and (i, j) not in hand_block
+            moving = active and (self.is_moving(i) or self.is_moving(j))
+            for cd, on in ((self.full, active), (self.moving, moving)):
+                if on:
+                    cd.activateCollisionPair(k)
+                else:
+                    cd.deactivateCollisionPair(k)
+
+    def is_moving(self, g: int) -> bool:
+        return self.gmodel.geometryObjects[g].parentJoint != 0
+
+    # --------------------------------------------------------------------- objects
+    def set_object_pose(self, name: str, pose: Pose) -> None:
+        g = self.index[name]
+        if g not in self.held:
+            self.gmodel.geometryObjects[g].placement = se3(pose)
+
+    def attach(self, name: str, gripper: str, tcp_to_obj: Pose) -> None:
+        g = self.index[name]
+        frame = self.model.frames[self.robot.grippers[gripper]]
+        geom = self.gmodel.geometryObjects[g]
+        geom.parentJoint = frame.parentJoint
+        geom.parentFrame = self.robot.grippers[gripper]
+        geom.placement = frame.placement * se3(tcp_to_obj)
+        self.held[g] = gripper
+        self.refresh_masks()
+
+    def detach(self, name: str, world_pose: Pose) -> None:
+        g = self.index[name]
+        geom = self.gmodel.geometryObjects[g]
+        geom.parentJoint = 0
+        geom.parentFrame = 0
+        geom.placement = se3(world_pose)
+        self.held.pop(g, None)
+        self.refresh_masks()
+
+    def held_relative(self, name: str) -> Pose:
+        """The held object's pose in its gripper's frame."""
+        g = self.index[name]
+        frame = self.model.frames[self.robot.grippers[self.held[g]]]
+        return pose_of(frame.placement.actInv(self.gmodel.geometryObjects[g].placement))
+
+    # --------------------------------------------------------------------- queries
+    def collides(self, qpin: np.ndarray, moving_only: bool = False) -> bool:
+        cd = self.moving if moving_only else self.full
+        return bool(pin.computeCollisions(self.model, self.data, self.gmodel, cd, qpin, True))
+
+    def colliding_pairs(self, qpin: np.ndarray) -> list[tuple[str, str]]:
+        pin.computeCollisions(self.model, self.data, self.gmodel, self.full, qpin, False)
+        out = set()
+        for k, (i, j) in enumerate(self.pairs):
+            if self.full.activeCollisionPairs[k] and self.full.collisionResults[k].isCollision():
+                out.add(tuple(sorted((self.owner[i], self.owner[j]))))
+        return sorted(out)
+
+    def frame_poses(self, qpin: np.ndarray, frame_ids: dict[str, int]) -> dict[str, Pose]:
+        pin.framesForwardKinematics(self.model, self.data, qpin)
+        return {name: pose_of(self.data.oMf[fid]) for name, fid in frame_ids.items()}
+
+    def object_world_pose(self, name: str, qpin: np.ndarray) -> Pose:
+        g = self.index[name]
+        geom = self.gmodel.geometryObjects[g]
+        if geom.parentJoint == 0:
+            return pose_of(geom.placement)
+        pin.forwardKinematics(self.model, self.data, qpin)
+        return pose_of(self.data.oMi[geom.parentJoint] * geom.placement)

@@ -1,0 +1,137 @@
+"""What any simulator must provide to lamp_pddl: the :class:`Backend` protocol.
+
+A backend is a *stateful* kinematic world: ``load`` a scene, then ``set_state``/``get_state``
+and query it. Demonstrators, the refiner and the validator only talk to this protocol, so a
+different simulator (PyBullet, MuJoCo, a real robot's planning scene) plugs in by
+implementing it and registering under the ``lamp_pddl.backends`` entry-point group::
+
+    [project.entry-points."lamp_pddl.backends"]
+    mysim = "mysim_lamp:MySimBackend"
+
+Conventions: configurations are numpy vectors in the order of ``joint_names``; poses are
+:class:`~lamp_pddl.geometry.Pose` in the world frame; paths are ``(N, n)`` arrays already
+densified to ``MotionConfig``'s resolution and re-checked for collisions by the backend.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, Sequence, runtime_checkable
+
+import numpy as np
+
+from lamp_pddl.geometry import Pose
+from lamp_pddl.scene import Scene, WorldState
+from lamp_pddl.support import SupportConfig
+
+
+@dataclass(frozen=True)
+class IKConfig:
+    """Damped-least-squares inverse kinematics."""
+
+    position_tolerance: float = 1e-4
+    rotation_tolerance: float = 1e-3
+    max_iterations: int = 100
+    restarts: int = 20
+    damping: float = 1e-4
+    step: float = 1.0
+    collision_free: bool = True
+    """Reject solutions in collision (with held objects) and try another restart."""
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class MotionConfig:
+    """Sampling-based motion planning and the path resolution every consumer relies on."""
+
+    planner: str = "RRTConnect"
+    timeout: float = 5.0
+    """Seconds OMPL may search per attempt."""
+    attempts: int = 3
+    simplify_time: float = 0.05
+    """Seconds OMPL may spend shortening the path (0 disables)."""
+    validity_resolution: float = 0.002
+    """OMPL's edge-check resolution as a fraction of the space extent (see dependency notes)."""
+    max_joint_step: float = 0.02
+    """Largest change of a revolute joint between consecutive path states (rad)."""
+    max_linear_step: float = 0.01
+    """Largest change of a prismatic/base-translation coordinate between states (m)."""
+    max_gripper_step: float = 0.01
+    """Largest gripper (TCP) travel between consecutive states (m)."""
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class ReleaseResult:
+    """Outcome of a successful release."""
+
+    obj: str
+    supporters: tuple[str, ...]
+    reason: str
+
+
+@runtime_checkable
+class Backend(Protocol):
+    """The kinematic-world interface; see the module docstring."""
+
+    name: str
+
+    @classmethod
+    def robot_names(cls) -> tuple[str, ...]:
+        """Robot models this backend can load (``Scene.robot.model`` must be one)."""
+
+    def load(self, scene: Scene) -> None:
+        """Build the world for ``scene``; the state becomes the robot's home pose with every
+        movable object at the identity pose until ``set_state`` is called."""
+
+    @property
+    def scene(self) -> Scene: ...
+
+    @property
+    def joint_names(self) -> tuple[str, ...]: ...
+
+    @property
+    def joint_limits(self) -> tuple[np.ndarray, np.ndarray]: ...
+
+    @property
+    def grippers(self) -> tuple[str, ...]:
+        """Gripper names (keys of ``WorldState.held``)."""
+
+    @property
+    def link_frames(self) -> tuple[str, ...]:
+        """Named robot frames a recorder stores each step (e.g. ``gripper``, ``base``)."""
+
+    def home(self) -> np.ndarray:
+        """A collision-free reference configuration."""
+
+    def get_state(self) -> WorldState: ...
+
+    def set_state(self, state: WorldState) -> None:
+        """Adopt ``state``; held objects keep their pose relative to their gripper."""
+
+    def forward_kinematics(self, q: np.ndarray, frames: Sequence[str] | None = None) -> dict[str, Pose]:
+        """World poses of ``frames`` (default: ``link_frames``) at configuration ``q``."""
+
+    def inverse_kinematics(self, gripper: str, target: Pose, q_seed: np.ndarray | None = None,
+                           config: IKConfig = IKConfig()) -> np.ndarray:
+        """A configuration putting ``gripper`` at ``target``; raises ``IKFailure``."""
+
+    def in_collision(self, state: WorldState | None = None) -> bool:
+        """Is ``state`` (default: the current one) in collision? Resting contacts and the
+        gripper's contact with its held object are not collisions."""
+
+    def colliding_pairs(self, state: WorldState | None = None) -> list[tuple[str, str]]:
+        """Every colliding pair of body/link names, for diagnostics."""
+
+    def plan_motion(self, q_goal: np.ndarray, q_start: np.ndarray | None = None,
+                    config: MotionConfig = MotionConfig()) -> np.ndarray:
+        """A collision-free densified path from ``q_start`` (default: current) to ``q_goal``
+        carrying the currently held objects; raises ``MotionPlanningFailure``."""
+
+    def path_states(self, path: np.ndarray) -> list[WorldState]:
+        """World states along ``path`` (held objects moved with their gripper)."""
+
+    def grasp(self, gripper: str, obj: str) -> None:
+        """Attach ``obj`` to ``gripper`` with their current relative transform."""
+
+    def release(self, gripper: str, support: SupportConfig = SupportConfig()) -> ReleaseResult:
+        """Detach the held object if it is statically supported; else raise ``ReleaseError``."""

@@ -1,0 +1,181 @@
+"""Collision shapes of bodies, in their local frame (the body's pose is the shape's centre).
+
+Boxes and cylinders are exact primitives; meshes are accepted for fixed scenery only (their
+static-support geometry is their axis-aligned bounding box, which is what a mesh table top
+needs). All sizes are full extents in metres.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Union
+
+import numpy as np
+
+from lamp_pddl.errors import InputError, NonFiniteError
+
+
+def _positive(values, n: int, field: str) -> tuple[float, ...]:
+    try:
+        arr = np.asarray(values, dtype=float).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise InputError(field, f"expected {n} numbers, got {values!r}", f"give {n} positive numbers") from exc
+    if arr.shape != (n,):
+        raise InputError(field, f"expected {n} numbers, got {arr.size}", f"give {n} positive numbers")
+    if not np.all(np.isfinite(arr)):
+        raise NonFiniteError(field, f"non-finite value in {arr.tolist()}", "use finite sizes in metres")
+    if np.any(arr <= 0):
+        raise InputError(field, f"sizes must be positive, got {arr.tolist()}", "use positive sizes in metres")
+    return tuple(float(x) for x in arr)
+
+
+@dataclass(frozen=True)
+class Box:
+    """Axis-aligned box centred on the body frame; ``size`` = full extents (x, y, z)."""
+
+    size: tuple[float, float, float]
+
+    def __post_init__(self):
+        object.__setattr__(self, "size", _positive(self.size, 3, "size"))
+
+    @property
+    def half_extents(self) -> np.ndarray:
+        return 0.5 * np.array(self.size)
+
+    def surface_points(self, spacing: float = 0.01) -> np.ndarray:
+        """Points covering the box surface at most ``spacing`` apart (local frame)."""
+        h = self.half_extents
+        axes = [np.linspace(-h[i], h[i], max(2, int(np.ceil(2 * h[i] / spacing)) + 1)) for i in range(3)]
+        pts = []
+        for i in range(3):
+            j, k = [a for a in range(3) if a != i]
+            gj, gk = np.meshgrid(axes[j], axes[k], indexing="ij")
+            for sign in (-1.0, 1.0):
+                p = np.zeros((gj.size, 3))
+                p[:, i] = sign * h[i]
+                p[:, j] = gj.ravel()
+                p[:, k] = gk.ravel()
+                pts.append(p)
+        return np.unique(np.round(np.concatenate(pts), 12), axis=0)
+
+    def contains(self, pts: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        return np.all(np.abs(pts) <= self.half_extents + margin, axis=-1)
+
+    @property
+    def bounding_radius(self) -> float:
+        return float(np.linalg.norm(self.half_extents))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "box", "size": list(self.size)}
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """Cylinder along the local z axis, centred on the body frame."""
+
+    radius: float
+    height: float
+
+    def __post_init__(self):
+        r, h = _positive([self.radius, self.height], 2, "radius/height")
+        object.__setattr__(self, "radius", r)
+        object.__setattr__(self, "height", h)
+
+    @property
+    def half_extents(self) -> np.ndarray:
+        return np.array([self.radius, self.radius, 0.5 * self.height])
+
+    def surface_points(self, spacing: float = 0.01) -> np.ndarray:
+        n_ang = max(12, int(np.ceil(2 * np.pi * self.radius / spacing)))
+        ang = np.linspace(0, 2 * np.pi, n_ang, endpoint=False)
+        zs = np.linspace(-self.height / 2, self.height / 2, max(2, int(np.ceil(self.height / spacing)) + 1))
+        rs = np.linspace(0, self.radius, max(2, int(np.ceil(self.radius / spacing)) + 1))
+        side = np.stack([np.repeat(self.radius * np.cos(ang)[None], zs.size, 0).ravel(),
+                         np.repeat(self.radius * np.sin(ang)[None], zs.size, 0).ravel(),
+                         np.repeat(zs[:, None], ang.size, 1).ravel()], axis=1)
+        rr, aa = np.meshgrid(rs, ang, indexing="ij")
+        disc = np.stack([(rr * np.cos(aa)).ravel(), (rr * np.sin(aa)).ravel()], axis=1)
+        caps = [np.column_stack([disc, np.full(len(disc), s * self.height / 2)]) for s in (-1, 1)]
+        return np.unique(np.round(np.concatenate([side] + caps), 12), axis=0)
+
+    def contains(self, pts: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        radial = np.hypot(pts[..., 0], pts[..., 1]) <= self.radius + margin
+        return radial & (np.abs(pts[..., 2]) <= 0.5 * self.height + margin)
+
+    @property
+    def bounding_radius(self) -> float:
+        return float(np.hypot(self.radius, 0.5 * self.height))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "cylinder", "radius": self.radius, "height": self.height}
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """A mesh file (STL/OBJ/DAE, anything assimp reads) for fixed scenery.
+
+    ``extents`` is the mesh's axis-aligned bounding box (full size, local frame, centred on the
+    body frame), used for support reasoning; the backend collides against the mesh itself.
+    """
+
+    path: str
+    extents: tuple[float, float, float]
+    scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
+
+    def __post_init__(self):
+        if not isinstance(self.path, str) or not self.path:
+            raise InputError("path", "mesh path must be a non-empty string", "give the mesh file path")
+        object.__setattr__(self, "extents", _positive(self.extents, 3, "extents"))
+        object.__setattr__(self, "scale", _positive(self.scale, 3, "scale"))
+
+    @property
+    def half_extents(self) -> np.ndarray:
+        return 0.5 * np.array(self.extents)
+
+    def surface_points(self, spacing: float = 0.01) -> np.ndarray:
+        return Box(self.extents).surface_points(spacing)
+
+    def contains(self, pts: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        return Box(self.extents).contains(pts, margin)
+
+    @property
+    def bounding_radius(self) -> float:
+        return float(np.linalg.norm(self.half_extents))
+
+    def resolved(self, base: Path | None) -> Path:
+        p = Path(self.path)
+        return p if p.is_absolute() or base is None else base / p
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "mesh", "path": self.path, "extents": list(self.extents), "scale": list(self.scale)}
+
+
+Shape = Union[Box, Cylinder, Mesh]
+SHAPE_KINDS = ("box", "cylinder", "mesh")
+
+
+def shape_from_dict(data: Any, field: str = "shape") -> Shape:
+    """Parse ``{"kind": "box", "size": [...]}`` etc.; errors name ``field``."""
+    if not isinstance(data, dict):
+        raise InputError(field, f"expected a mapping, got {type(data).__name__}",
+                         "write e.g. {kind: box, size: [0.1, 0.1, 0.1]}")
+    kind = data.get("kind")
+    try:
+        if kind == "box":
+            return Box(tuple(_require(data, "size", field)))
+        if kind == "cylinder":
+            return Cylinder(_require(data, "radius", field), _require(data, "height", field))
+        if kind == "mesh":
+            return Mesh(_require(data, "path", field), tuple(_require(data, "extents", field)),
+                        tuple(data.get("scale", (1.0, 1.0, 1.0))))
+    except InputError as err:
+        raise err.within(field) from None
+    except TypeError as exc:
+        raise InputError(field, f"bad shape values: {exc}", "check the shape's numbers") from None
+    raise InputError(f"{field}.kind", f"unknown shape kind {kind!r}", f"use one of {', '.join(SHAPE_KINDS)}")
+
+
+def _require(data: dict, key: str, field: str):
+    if key not in data:
+        raise InputError(f"{field}.{key}", "missing", f"add '{key}'")
+    return data[key]
