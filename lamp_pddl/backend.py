@@ -37,6 +37,9 @@ class IKConfig:
     collision_free: bool = True
     """Reject solutions in collision (with held objects) and try another restart."""
     seed: int = 0
+    active_joints: tuple[str, ...] | None = None
+    """Only these joints may move (others keep the seed's values); None = all. E.g. Tiago's arm
+    and torso only, for a grasp from where the base stands."""
 
 
 @dataclass(frozen=True)
@@ -58,6 +61,9 @@ class MotionConfig:
     max_gripper_step: float = 0.01
     """Largest gripper (TCP) travel between consecutive states (m)."""
     seed: int = 0
+    active_joints: tuple[str, ...] | None = None
+    """Plan only in these joints (the others must be equal at start and goal); None = all.
+    Planning an arm motion of a mobile manipulator in 7 instead of 11 dimensions is much faster."""
 
 
 @dataclass(frozen=True)
@@ -93,6 +99,11 @@ class Backend(Protocol):
     def joint_limits(self) -> tuple[np.ndarray, np.ndarray]: ...
 
     @property
+    def arm_joints(self) -> tuple[str, ...]:
+        """Joints that move the gripper relative to the robot's base (all, for a fixed arm);
+        pass them as ``active_joints`` to manipulate without driving."""
+
+    @property
     def grippers(self) -> tuple[str, ...]:
         """Gripper names (keys of ``WorldState.held``)."""
 
@@ -126,6 +137,13 @@ class Backend(Protocol):
                     config: MotionConfig = MotionConfig()) -> np.ndarray:
         """A collision-free densified path from ``q_start`` (default: current) to ``q_goal``
         carrying the currently held objects; raises ``MotionPlanningFailure``."""
+
+    def move_to(self, q: np.ndarray) -> None:
+        """Set the robot configuration; held objects move with their grippers. (``set_state``
+        instead takes every pose from the state it is given.)"""
+
+    def config_collides(self, q: np.ndarray) -> bool:
+        """Would the moving bodies (robot and held objects) collide at configuration ``q``?"""
 
     def path_states(self, path: np.ndarray) -> list[WorldState]:
         """World states along ``path`` (held objects moved with their gripper)."""

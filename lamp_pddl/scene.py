@@ -95,6 +95,7 @@ class ObjectSpec:
         d: dict[str, Any] = {"name": self.name, "type": self.type, "shape": self.shape.to_dict()}
         if self.symmetry_axis is not None:
             d["symmetry_axis"] = self.symmetry_axis
+        if self.symmetry_axis is not None or self.symmetry_order:
             d["symmetry_order"] = self.symmetry_order
         return d
 
@@ -107,8 +108,9 @@ class ObjectSpec:
                 raise InputError(f"{field_name}.{key}", "missing", f"add '{key}'")
         shape = shape_from_dict(data["shape"], f"{field_name}.shape")
         try:
+            # symmetry_order is validated by ObjectSpec (int() would truncate 2.5 or raise a bare ValueError)
             return ObjectSpec(data["name"], data["type"], shape, data.get("symmetry_axis"),
-                              int(data.get("symmetry_order", 0)))
+                              data.get("symmetry_order", 0))
         except InputError as err:
             raise err.within(field_name) from None
 
@@ -278,7 +280,11 @@ class WorldState:
     def __post_init__(self):
         object.__setattr__(self, "poses", dict(sorted(self.poses.items())))
         object.__setattr__(self, "held", dict(sorted(self.held.items())))
-        q = np.asarray(self.joints, dtype=float).reshape(-1)
+        try:
+            q = np.asarray(self.joints, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            raise InputError("joints", f"expected numbers, got {self.joints!r}",
+                             "give joint values as numbers") from None
         if not np.all(np.isfinite(q)):
             bad = int(np.flatnonzero(~np.isfinite(q))[0])
             raise NonFiniteError(f"joints[{bad}]", f"non-finite joint value {q[bad]}", "give finite joint values")

@@ -77,7 +77,8 @@ class Cylinder:
     height: float
 
     def __post_init__(self):
-        r, h = _positive([self.radius, self.height], 2, "radius/height")
+        (r,) = _positive([self.radius], 1, "radius")
+        (h,) = _positive([self.height], 1, "height")
         object.__setattr__(self, "radius", r)
         object.__setattr__(self, "height", h)
 
@@ -162,12 +163,11 @@ def shape_from_dict(data: Any, field: str = "shape") -> Shape:
     kind = data.get("kind")
     try:
         if kind == "box":
-            return Box(tuple(_require(data, "size", field)))
+            return Box(_require(data, "size"))
         if kind == "cylinder":
-            return Cylinder(_require(data, "radius", field), _require(data, "height", field))
+            return Cylinder(_require(data, "radius"), _require(data, "height"))
         if kind == "mesh":
-            return Mesh(_require(data, "path", field), tuple(_require(data, "extents", field)),
-                        tuple(data.get("scale", (1.0, 1.0, 1.0))))
+            return Mesh(_require(data, "path"), _require(data, "extents"), data.get("scale", (1.0, 1.0, 1.0)))
     except InputError as err:
         raise err.within(field) from None
     except TypeError as exc:
@@ -175,7 +175,8 @@ def shape_from_dict(data: Any, field: str = "shape") -> Shape:
     raise InputError(f"{field}.kind", f"unknown shape kind {kind!r}", f"use one of {', '.join(SHAPE_KINDS)}")
 
 
-def _require(data: dict, key: str, field: str):
+def _require(data: dict, key: str):
+    # the field is relative to the shape: shape_from_dict nests it under its own ``field``
     if key not in data:
-        raise InputError(f"{field}.{key}", "missing", f"add '{key}'")
+        raise InputError(key, "missing", f"add '{key}'")
     return data[key]

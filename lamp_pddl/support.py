@@ -5,7 +5,8 @@ with no simulator. An object is *statically supported* when
 
 1. its lowest surface points rest on other bodies: a point counts as a contact when the point
    ``tolerance`` metres below it lies inside some other body (so gaps up to ``tolerance`` and
-   slight interpenetration are both "resting"), and
+   slight interpenetration are both "resting") and the point ``tolerance`` above it does not
+   (a point against the side of a wall or a neighbour is beside it, not on it), and
 2. the vertical projection of its centre of mass (the shape centre: uniform density) lies in
    the convex hull of those contacts, at least ``com_margin`` inside.
 
@@ -45,6 +46,11 @@ class SupportResult:
         return self.supported
 
 
+def _cross2(u: np.ndarray, v: np.ndarray) -> float:
+    """z of the cross product of 2-D vectors (np.cross on 2-D vectors is deprecated in NumPy 2)."""
+    return float(u[0] * v[1] - u[1] * v[0])
+
+
 def _hull(pts: np.ndarray) -> np.ndarray:
     """2-D convex hull (Andrew's monotone chain), counter-clockwise, no repeated end point."""
     pts = np.unique(np.round(pts, 9), axis=0)
@@ -56,7 +62,7 @@ def _hull(pts: np.ndarray) -> np.ndarray:
     def half(points):
         out: list[np.ndarray] = []
         for p in points:
-            while len(out) >= 2 and np.cross(out[-1] - out[-2], p - out[-2]) <= 1e-15:
+            while len(out) >= 2 and _cross2(out[-1] - out[-2], p - out[-2]) <= 1e-15:
                 out.pop()
             out.append(p)
         return out
@@ -93,6 +99,7 @@ def check_support(
     zmin = float(world[:, 2].min())
     bottom = world[world[:, 2] <= zmin + config.flat_band]
     probe = bottom - np.array([0.0, 0.0, config.tolerance])
+    raised = bottom + np.array([0.0, 0.0, config.tolerance])
     contact = np.zeros(len(bottom), dtype=bool)
     supporters: list[str] = []
     for other, opose in others:
@@ -104,6 +111,9 @@ def check_support(
         # a probe counts if it is inside the other body, or the point itself slightly penetrates it
         inside = other.shape.contains(quat_rotate(qi, probe - np.array(opose.position)), 1e-6)
         inside |= other.shape.contains(quat_rotate(qi, bottom - np.array(opose.position)), 1e-6)
+        # ... but not if the body also extends above the point: then the point is beside it
+        # (against a wall's side), not on top of it
+        inside &= ~other.shape.contains(quat_rotate(qi, raised - np.array(opose.position)), 0.0)
         if np.any(inside):
             supporters.append(other.name)
             contact |= inside

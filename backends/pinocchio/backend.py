@@ -96,6 +96,11 @@ class PinocchioBackend:
         return self._lower.copy(), self._upper.copy()
 
     @property
+    def arm_joints(self) -> tuple[str, ...]:
+        robot = self._need()[0]
+        return robot.arm_joints or robot.joint_names
+
+    @property
     def grippers(self) -> tuple[str, ...]:
         return tuple(sorted(self._need()[0].grippers))
 
@@ -158,7 +163,16 @@ class PinocchioBackend:
         if gripper not in robot.grippers:
             raise InputError("gripper", f"no gripper {gripper!r}", f"use one of {sorted(robot.grippers)}")
         return solve_ik(robot, gripper, target, q_seed, config, self._lower, self._upper,
-                        lambda qp: world.collides(qp, moving_only=True))
+                        lambda qp: world.collides(qp, moving_only=True), self._active(config.active_joints))
+
+    def _active(self, names: tuple[str, ...] | None) -> np.ndarray | None:
+        if names is None:
+            return None
+        robot = self._need()[0]
+        unknown = [n for n in names if n not in robot.joint_names]
+        if unknown:
+            raise InputError("active_joints", f"unknown joints {unknown}", f"use names from {list(robot.joint_names)}")
+        return np.array([n in names for n in robot.joint_names])
 
     # ------------------------------------------------------------------ collision
     def _apply(self, state: WorldState | None):
@@ -186,7 +200,7 @@ class PinocchioBackend:
         start = self._q if q_start is None else np.asarray(q_start, float)
         self.last_motion_stats: dict = {}
         return plan_path(robot, start, q_goal, self._lower, self._upper, self.config_collides, config,
-                         self.last_motion_stats)
+                         self.last_motion_stats, self._active(config.active_joints))
 
     def path_states(self, path: np.ndarray) -> list[WorldState]:
         robot, world = self._need()

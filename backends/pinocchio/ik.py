@@ -24,7 +24,7 @@ from lamp_pddl.backends.pinocchio.robots import RobotModel
 def _random_start(robot: RobotModel, target: pin.SE3, rng: np.random.Generator,
                   lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
     q = rng.uniform(lower, upper)
-    if robot.planar_base:
+    if robot.planar_base and lower[0] < upper[0]:
         # place the base at reach distance, roughly facing the target
         d = rng.uniform(0.35, 0.85)
         ang = rng.uniform(-np.pi, np.pi)
@@ -37,13 +37,14 @@ def _random_start(robot: RobotModel, target: pin.SE3, rng: np.random.Generator,
 
 
 def _descend(robot: RobotModel, data: pin.Data, fid: int, target: pin.SE3, q0: np.ndarray,
-             cfg: IKConfig, lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, float, float]:
+             cfg: IKConfig, lower: np.ndarray, upper: np.ndarray,
+             mask: np.ndarray | None = None) -> tuple[np.ndarray, float, float]:
     """One damped (Levenberg-Marquardt style) descent; gives up early when it stalls."""
     model = robot.model
     qp = robot.to_pin(q0)
     eye = np.eye(6)
     ep = er = np.inf
-    best = np.inf
+    checkpoint = np.inf
     for it in range(cfg.max_iterations):
         pin.forwardKinematics(model, data, qp)
         iMd = pin.updateFramePlacement(model, data, fid).actInv(target)
@@ -52,12 +53,13 @@ def _descend(robot: RobotModel, data: pin.Data, fid: int, target: pin.SE3, q0: n
         if ep < cfg.position_tolerance and er < cfg.rotation_tolerance:
             break
         total = ep + 0.1 * er
-        if it % 20 == 19:
-            if total > 0.5 * best:  # no real progress in 20 steps: a joint-limit local minimum
+        if it % 10 == 0:
+            if total > 0.5 * checkpoint:  # not halved in 10 steps: a joint-limit local minimum
                 break
-            best = total
-        best = min(best, total) if it < 20 else best
+            checkpoint = total
         J = pin.Jlog6(iMd.inverse()) @ pin.computeFrameJacobian(model, data, qp, fid, pin.LOCAL)
+        if mask is not None:  # every robot here has one velocity per configuration coordinate
+            J = J * mask
         v = J.T @ np.linalg.solve(J @ J.T + (cfg.damping + 1e-3 * float(err @ err)) * eye, err)
         norm = np.linalg.norm(v)
         if norm > 1.0:
@@ -78,13 +80,24 @@ def _free_gripper_ik(robot: RobotModel, fid: int, target: pin.SE3) -> np.ndarray
 
 def solve_ik(robot: RobotModel, gripper: str, target: Pose, q_seed: np.ndarray | None, cfg: IKConfig,
              lower: np.ndarray, upper: np.ndarray,
-             in_collision: Callable[[np.ndarray], bool] | None = None) -> np.ndarray:
-    """A configuration within limits (and collision-free if asked) reaching ``target``."""
+             in_collision: Callable[[np.ndarray], bool] | None = None,
+             active: np.ndarray | None = None) -> np.ndarray:
+    """A configuration within limits (and collision-free if asked) reaching ``target``.
+
+    ``active`` (a boolean mask over the configuration) freezes the other coordinates at the
+    seed's values, in the descent and in every random restart.
+    """
     fid = robot.grippers[gripper]
     T = pin.XYZQUATToSE3(np.array(target.position + target.quaternion))
     data = robot.model.createData()
     check = in_collision if cfg.collision_free else None
-    if robot.free_base:
+    mask = None
+    if active is not None and not np.all(active):
+        mask = np.asarray(active, float)
+        seed = robot.home.copy() if q_seed is None else np.asarray(q_seed, float)
+        lower = np.where(active, lower, seed)
+        upper = np.where(active, upper, seed)
+    if robot.free_base and mask is None:
         q = _free_gripper_ik(robot, fid, T)
         if np.any(q < lower - 1e-9) or np.any(q > upper + 1e-9):
             raise IKFailure(f"target {target} is outside the free gripper's workspace bounds", q, None)
@@ -99,7 +112,7 @@ def solve_ik(robot: RobotModel, gripper: str, target: Pose, q_seed: np.ndarray |
             q0 = robot.home.copy() if q_seed is None else np.asarray(q_seed, float)
         else:
             q0 = _random_start(robot, T, rng, lower, upper)
-        q, ep, er = _descend(robot, data, fid, T, np.clip(q0, lower, upper), cfg, lower, upper)
+        q, ep, er = _descend(robot, data, fid, T, np.clip(q0, lower, upper), cfg, lower, upper, mask)
         ok = ep < cfg.position_tolerance and er < cfg.rotation_tolerance
         if ok and check is not None and check(robot.to_pin(q)):
             collided += 1

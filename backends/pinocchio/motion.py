@@ -83,7 +83,7 @@ def first_collision(path: np.ndarray, collides: Callable[[np.ndarray], bool]) ->
 
 def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower: np.ndarray,
               upper: np.ndarray, collides: Callable[[np.ndarray], bool], cfg: MotionConfig,
-              stats: dict | None = None) -> np.ndarray:
+              stats: dict | None = None, active: np.ndarray | None = None) -> np.ndarray:
     """Plan, densify and re-check; ``collides`` takes a configuration vector.
 
     ``stats`` (if given) is filled with timings in seconds (``solve``, ``simplify``,
@@ -106,26 +106,37 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
     if clear:
         stats.update(straight_line=True, states=len(straight))
         return straight
+    dims = np.arange(robot.dof) if active is None else np.flatnonzero(active)
+    frozen = np.setdiff1d(np.arange(robot.dof), dims)
+    if np.any(np.abs(q_start[frozen] - q_goal[frozen]) > 1e-9):
+        raise MotionPlanningFailure("start and goal differ in joints outside active_joints", None,
+                                    "inactive_joints_differ")
     ob, og, ou = _ompl()
-    n = robot.dof
+    n = len(dims)
     space = ob.RealVectorStateSpace(n)
     bounds = ob.RealVectorBounds(n)
-    for i in range(n):
-        bounds.setLow(i, float(lower[i]))
-        bounds.setHigh(i, float(upper[i]))
+    for k, i in enumerate(dims):
+        bounds.setLow(k, float(lower[i]))
+        bounds.setHigh(k, float(upper[i]))
     space.setBounds(bounds)
     ss = og.SimpleSetup(space)
+    template = q_start.copy()
+
+    def full(values) -> np.ndarray:
+        q = template.copy()
+        q[dims] = values
+        return q
 
     def valid(state) -> bool:
-        return not collides(np.fromiter((state[i] for i in range(n)), float, n))
+        return not collides(full(np.fromiter((state[i] for i in range(n)), float, n)))
 
     ss.setStateValidityChecker(valid)
     si = ss.getSpaceInformation()
     si.setStateValidityCheckingResolution(cfg.validity_resolution)
     start, goal = space.allocState(), space.allocState()
-    for i in range(n):
-        start[i] = float(q_start[i])
-        goal[i] = float(q_goal[i])
+    for k, i in enumerate(dims):
+        start[k] = float(q_start[i])
+        goal[k] = float(q_goal[i])
     planner_cls = getattr(og, cfg.planner, None)
     if planner_cls is None:
         raise MotionPlanningFailure(f"OMPL has no planner {cfg.planner!r}", None, "unknown_planner")
@@ -148,7 +159,7 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
             simplifier = ss.getPathSimplifier()
             simplifier.reduceVertices(p)
             simplifier.ropeShortcutPath(p)
-        way = np.array([[p.getState(k)[i] for i in range(n)] for k in range(p.getStateCount())])
+        way = np.array([full([p.getState(k)[i] for i in range(n)]) for k in range(p.getStateCount())])
         stats["simplify"] += time.perf_counter() - t0
         t0 = time.perf_counter()
         dense = densify(robot, way, cfg)

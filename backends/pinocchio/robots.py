@@ -59,6 +59,8 @@ class RobotModel:
     free_base: bool = False
     hand_joints: dict[str, set[int]] = field(default_factory=dict)
     """Per gripper: the joints whose geometry a held object may touch (hand and fingers)."""
+    arm_joints: tuple[str, ...] = ()
+    """Coordinates that move the gripper relative to the base (all of them when empty)."""
 
     @property
     def dof(self) -> int:
@@ -147,7 +149,7 @@ def _lock(model: pin.Model, cmodel: pin.GeometryModel, keep: set[str], q_ref: np
 
 
 # ----------------------------------------------------------------------------- robots
-def build_panda(base: Pose) -> RobotModel:
+def build_panda(base: Pose, use_never_pairs: bool = True) -> RobotModel:
     root = robot_data_dir() / "panda_description"
     model, cmodel = pin.buildModelsFromUrdf(str(root / "urdf" / "panda_collision.urdf"),
                                                package_dirs=[str(robot_data_dir().parent.parent)],
@@ -170,7 +172,7 @@ def build_panda(base: Pose) -> RobotModel:
 TIAGO_ARM = tuple(f"arm_{i}_joint" for i in range(1, 8))
 
 
-def build_tiago(base: Pose) -> RobotModel:
+def build_tiago(base: Pose, use_never_pairs: bool = True) -> RobotModel:
     root = robot_data_dir() / "tiago_description"
     model, cmodel = pin.buildModelsFromUrdf(str(root / "robots" / "tiago.urdf"),
                                                package_dirs=[str(robot_data_dir().parent.parent)],
@@ -194,8 +196,14 @@ def build_tiago(base: Pose) -> RobotModel:
         "tiago", model, cmodel, names, lower, upper, (LINEAR, LINEAR, REVOLUTE, LINEAR) + (REVOLUTE,) * 7,
         home, {"gripper": tcp, "base": model.getFrameId("base_footprint")}, {"gripper": tcp}, [],
         planar_base=True, base_xy_bounds_from_scene=True,
-        hand_joints={"gripper": {gframe.parentJoint}})
+        hand_joints={"gripper": {gframe.parentJoint}}, arm_joints=names[3:])
     rm.self_pairs = filter_self_pairs(model, cmodel, rm.to_pin(home))
+    if use_never_pairs:
+        from lamp_pddl.backends.pinocchio.pair_filter import load_never_pairs
+
+        never = load_never_pairs("tiago")
+        names = [g.name for g in cmodel.geometryObjects]
+        rm.self_pairs = [(i, j) for i, j in rm.self_pairs if frozenset((names[i], names[j])) not in never]
     return rm
 
 
@@ -203,7 +211,7 @@ FREE_GRIPPER_OPENING = 0.10
 """Distance between the free gripper's finger pads (m)."""
 
 
-def build_free_gripper(base: Pose) -> RobotModel:
+def build_free_gripper(base: Pose, use_never_pairs: bool = True) -> RobotModel:
     model = pin.Model()
     model.name = "free_gripper"
     jt = model.addJoint(0, pin.JointModelTranslation(), pin.SE3.Identity(), "translation")

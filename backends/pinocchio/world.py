@@ -17,6 +17,7 @@ start colliding with each other while the robot moves).
 """
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import coal
@@ -102,7 +103,16 @@ class CollisionWorld:
         for k, (i, j) in enumerate(pairs):
             margin = 0.0 if ROBOT in (self.kind[i], self.kind[j]) else -contact_tolerance
             for cd in (self.full, self.moving):
-                cd.collisionRequests[k].security_margin = margin
+                request = cd.collisionRequests[k]
+                request.security_margin = margin
+                # Pinocchio enables coal's cached GJK guess; with it a pair checked clear at one
+                # configuration was reported clear again at a colliding one (coal 3.0.3, seen with
+                # box-box pairs): always start GJK from the default guess. The flag is deprecated
+                # but setting gjk_initial_guess alone does not switch the cache off.
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", DeprecationWarning)
+                    request.enable_cached_gjk_guess = False
+                request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
         self.mount_disabled: set[int] = set()
         self.held: dict[int, str] = {}  # geometry index -> gripper
         self._disable_mounting_contacts(robot.to_pin(robot.home))

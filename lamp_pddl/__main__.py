@@ -1,0 +1,5 @@
+import sys
+
+from lamp_pddl.cli.main import main
+
+sys.exit(main())

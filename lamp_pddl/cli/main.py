@@ -1,0 +1,87 @@
+"""The ``lamp-pddl`` command line. It only parses arguments and builds stage configs."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Sequence
+
+import lamp_pddl
+from lamp_pddl.errors import LampError, UnknownBackendError
+from lamp_pddl.registry import BACKENDS
+
+
+def _cmd_backends(args: argparse.Namespace) -> int:
+    rows = []
+    for name in BACKENDS.names():
+        try:
+            robots = ", ".join(BACKENDS.get(name).robot_names())
+        except Exception as exc:  # a broken third-party backend must not hide the others
+            robots = f"unavailable ({type(exc).__name__}: {exc})"
+        rows.append((name, robots))
+    if args.json:
+        print(json.dumps([{"backend": n, "robots": r} for n, r in rows], indent=2))
+        return 0
+    width = max(len("backend"), *(len(n) for n, _ in rows))
+    print(f"{'backend':<{width}}  robots")
+    for n, r in rows:
+        print(f"{n:<{width}}  {r}")
+    return 0
+
+
+def _cmd_check_backend(args: argparse.Namespace) -> int:
+    from lamp_pddl.selfcheck import run_checks
+
+    cls = BACKENDS.get(args.backend)
+    robots = [args.robot] if args.robot else list(cls.robot_names())
+    unknown = [r for r in robots if r not in cls.robot_names()]
+    if unknown:
+        raise UnknownBackendError(f"backend {args.backend!r} has no robot {unknown[0]!r}; robots: "
+                                  f"{', '.join(cls.robot_names())}")
+    results = []
+    for robot in robots:
+        results += run_checks(cls, robot, seed=args.seed)
+    failed = [r for r in results if not r.passed]
+    if args.json:
+        print(json.dumps([r.__dict__ for r in results], indent=2))
+    else:
+        print(f"{'robot':<13} {'check':<14} {'result':<6} {'time':>7}  detail")
+        for r in results:
+            print(f"{r.robot:<13} {r.check:<14} {'PASS' if r.passed else 'FAIL':<6} {r.seconds:6.2f}s  {r.detail}")
+        print(f"{len(results) - len(failed)} passed, {len(failed)} failed")
+    return 1 if failed else 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="lamp-pddl", description=lamp_pddl.__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"lamp-pddl {lamp_pddl.__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser("backends", help="list registered backends and their robots")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(func=_cmd_backends)
+
+    p = sub.add_parser("check-backend", help="run FK/IK/collision/motion self-checks of a backend")
+    p.add_argument("--backend", default="pinocchio", help="registered backend name (default: pinocchio)")
+    p.add_argument("--robot", help="check only this robot (default: all of the backend's robots)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(func=_cmd_check_backend)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return args.func(args)
+    except LampError as exc:
+        print(f"lamp-pddl: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
