@@ -57,6 +57,8 @@ def _pose(data: Any, field_name: str) -> Pose:
             return Pose(tuple(data.get("position", (0, 0, 0))), tuple(data.get("quaternion", (0, 0, 0, 1))))
         return Pose.from_array(data)
     except InputError as err:
+        if err.field == "pose":  # Pose.from_array's name for the whole 7-vector, i.e. field_name itself
+            raise type(err)(field_name, err.problem, err.fix, err.source) from None
         raise err.within(field_name) from None
     except (TypeError, ValueError) as exc:
         raise InputError(field_name, f"bad pose {data!r}: {exc}",

@@ -47,12 +47,20 @@ def tabletop_scene(robot: str, wall: bool = True) -> Scene:
     cx, cy = lay.table_centre
     h = lay.table_height
     fixed = [FixedObject(ObjectSpec("table", "table", Box((0.6, 1.0, 0.05))), Pose((cx, cy, h - 0.025)))]
-    fixed.append(FixedObject(ObjectSpec("block", "obstacle", Box((0.08, 0.08, 0.08))), Pose((cx + 0.1, cy - 0.35, h + 0.04))))
+    fixed.append(FixedObject(ObjectSpec("block", "obstacle", Box((0.16, 0.16, 0.16))), Pose((cx + 0.12, cy - 0.35, h + 0.08))))
     if wall:
         fixed.append(FixedObject(ObjectSpec("wall", "obstacle", Box((0.3, 0.02, 0.3))), Pose((cx, cy, h + 0.15))))
     can = ObjectSpec("can1", "can", Cylinder(0.0325, 0.15), symmetry_axis="z")
     return Scene(f"check_{robot}", ("table", "obstacle", "can"), tuple(fixed), (can,),
                  RobotSpec(robot, lay.robot_base))
+
+
+def place_tabletop(backend) -> None:
+    """Put the check scene's can on the table and the robot at home (after ``load``)."""
+    lay = LAYOUTS.get(backend.scene.robot.model, LAYOUTS["panda"])
+    cx, cy = lay.table_centre
+    can = Pose((cx - 0.15, cy - 0.3, lay.table_height + 0.075))
+    backend.set_state(backend.get_state().with_pose("can1", can).with_joints(backend.home()))
 
 
 @dataclass(frozen=True)
@@ -93,8 +101,7 @@ def run_checks(backend_factory: Callable[[], object], robot: str, seed: int = 0)
     def load() -> str:
         b = backend_factory()
         b.load(tabletop_scene(robot))
-        state = b.get_state().with_pose("can1", Pose((cx - 0.15, cy - 0.3, h + 0.075)))
-        b.set_state(state.with_joints(b.home()))
+        place_tabletop(b)
         ctx["b"] = b
         assert not b.in_collision(), f"home state collides: {b.colliding_pairs()}"
         return f"{len(b.joint_names)} joints, frames {list(b.link_frames)}"

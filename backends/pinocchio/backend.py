@@ -7,7 +7,7 @@ from typing import Sequence
 import numpy as np
 
 from lamp_pddl.backend import IKConfig, MotionConfig, ReleaseResult
-from lamp_pddl.errors import GraspError, InputError, ReleaseError
+from lamp_pddl.errors import BackendError, GraspError, InputError, ReleaseError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import Scene, WorldState
 from lamp_pddl.support import SupportConfig, check_support
@@ -76,14 +76,14 @@ class PinocchioBackend:
 
     def _need(self) -> tuple[RobotModel, CollisionWorld]:
         if self.robot is None or self.world is None:
-            raise RuntimeError("call load(scene) first")
+            raise BackendError("call load(scene) first")
         return self.robot, self.world
 
     # ------------------------------------------------------------------ properties
     @property
     def scene(self) -> Scene:
         if self._scene is None:
-            raise RuntimeError("call load(scene) first")
+            raise BackendError("call load(scene) first")
         return self._scene
 
     @property

@@ -38,6 +38,20 @@ def _ompl():
     return ob, og, ou
 
 
+def _seed_ompl(ou, seed: int) -> None:
+    """Make the next planner's random stream a function of ``seed`` alone.
+
+    OMPL seeds each new RNG from a global seed generator; resetting it right before the planner
+    is created makes every query reproducible. OMPL logs an error that sampling "already
+    started": expected here, so logging is muted for the call.
+    """
+    ou.setLogLevel(ou.LogLevel.LOG_NONE)
+    try:
+        ou.RNG.setSeed(int(seed) % (2**31 - 1) + 1)
+    finally:
+        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
+
+
 def step_limits(robot: RobotModel, cfg: MotionConfig) -> np.ndarray:
     return np.array([cfg.max_linear_step if k == LINEAR else cfg.max_joint_step for k in robot.kinds])
 
@@ -142,6 +156,7 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
         raise MotionPlanningFailure(f"OMPL has no planner {cfg.planner!r}", None, "unknown_planner")
     partial = None
     reason = "timeout"
+    _seed_ompl(ou, cfg.seed)
     for _attempt in range(cfg.attempts):
         ss.clear()
         ss.setStartAndGoalStates(start, goal)
@@ -156,9 +171,12 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
         t0 = time.perf_counter()
         p = ss.getSolutionPath()
         if cfg.simplify_time > 0:
+            # OMPL's time-bounded simplify() overran its budget 4x here; these two passes are
+            # each bounded by their step counts, and the second runs only if time remains
             simplifier = ss.getPathSimplifier()
             simplifier.reduceVertices(p)
-            simplifier.ropeShortcutPath(p)
+            if time.perf_counter() - t0 < cfg.simplify_time:
+                simplifier.ropeShortcutPath(p)
         way = np.array([full([p.getState(k)[i] for i in range(n)]) for k in range(p.getStateCount())])
         stats["simplify"] += time.perf_counter() - t0
         t0 = time.perf_counter()

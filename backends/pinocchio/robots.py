@@ -220,9 +220,10 @@ def build_free_gripper(base: Pose, use_never_pairs: bool = True) -> RobotModel:
     tcp = model.addFrame(pin.Frame("tcp", jr, 0, pin.SE3.Identity(), pin.FrameType.OP_FRAME))
     cmodel = pin.GeometryModel()
     half = FREE_GRIPPER_OPENING / 2
-    parts = [("palm", (0.06, 0.16, 0.06), (0.0, 0.0, -0.06)),
-             ("finger_left", (0.02, 0.012, 0.045), (0.0, half + 0.006, -0.0075)),
-             ("finger_right", (0.02, 0.012, 0.045), (0.0, -half - 0.006, -0.0075))]
+    # palm face 4.5 cm behind the tool point, so a 6.5 cm can centred on it clears the palm
+    parts = [("palm", (0.06, 0.16, 0.06), (0.0, 0.0, -0.075)),
+             ("finger_left", (0.02, 0.012, 0.06), (0.0, half + 0.006, -0.015)),
+             ("finger_right", (0.02, 0.012, 0.06), (0.0, -half - 0.006, -0.015))]
     for name, size, pos in parts:
         cmodel.addGeometryObject(pin.GeometryObject(f"free_gripper_{name}", jr, 0,
                                                     pin.SE3(np.eye(3), np.array(pos)), coal.Box(*size)))

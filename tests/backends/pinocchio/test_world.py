@@ -1,0 +1,91 @@
+"""Collision semantics: obstacles, resting contacts, held objects, and the GJK cache regression."""
+import numpy as np
+import pytest
+
+from lamp_pddl.backend import IKConfig
+from lamp_pddl.geometry import Pose
+from lamp_pddl.registry import create_backend
+from lamp_pddl.scene import FixedObject, ObjectSpec, RobotSpec, Scene
+from lamp_pddl.selfcheck import TOP_DOWN
+from lamp_pddl.shapes import Box, Cylinder
+
+SIDE = (0.0, 0.7071067811865476, 0.0, 0.7071067811865476)  # tool z along world +x
+
+
+@pytest.mark.parametrize("robot", ["panda", "tiago", "free_gripper"])
+def test_gripper_inside_box_collides_and_clear_pose_does_not(make_backend, robot):
+    b = make_backend(robot)
+    block = b.scene.fixed_pose("block")
+    inside = b.inverse_kinematics("gripper", Pose(block.position, TOP_DOWN), config=IKConfig(collision_free=False))
+    assert b.config_collides(inside)
+    assert any("block" in pair for pair in b.colliding_pairs(b.get_state().with_joints(inside)))
+    table = b.scene.fixed_pose("table")
+    clear = b.inverse_kinematics("gripper", Pose((table.position[0] - 0.1, 0.3, table.position[2] + 0.3), TOP_DOWN))
+    assert not b.config_collides(clear)
+    assert not b.in_collision(b.get_state().with_joints(clear))
+
+
+def test_alternating_clear_and_colliding_queries_stay_correct(make_backend):
+    """coal's cached GJK guess once made a colliding pose read clear after a clear one."""
+    b = make_backend("free_gripper")
+    block = b.scene.fixed_pose("block")
+    hit = b.inverse_kinematics("gripper", Pose(block.position, TOP_DOWN), config=IKConfig(collision_free=False))
+    free = b.inverse_kinematics("gripper", Pose((0.4, 0.3, 0.25), TOP_DOWN))
+    assert [b.config_collides(q) for q in (hit, free, hit, free, hit)] == [True, False, True, False, True]
+
+
+def _stack_scene():
+    table = FixedObject(ObjectSpec("table", "table", Box((0.6, 1.0, 0.05))), Pose((0.5, 0.0, -0.025)))
+    cans = tuple(ObjectSpec(f"can{i}", "can", Cylinder(0.0325, 0.15)) for i in range(3))
+    return Scene("stack", ("table", "can"), (table,), cans, RobotSpec("free_gripper"))
+
+
+def test_resting_contact_is_not_a_collision_but_interpenetration_is():
+    b = create_backend("pinocchio")
+    b.load(_stack_scene())
+    st = b.get_state().with_joints(b.home())
+    st = st.with_pose("can0", Pose((0.4, 0.0, 0.075)))  # on the table
+    st = st.with_pose("can1", Pose((0.4, 0.065, 0.075)))  # touching can0's side
+    st = st.with_pose("can2", Pose((0.4, 0.0, 0.225)))  # stacked on can0
+    assert not b.in_collision(st), b.colliding_pairs(st)
+    sunk = st.with_pose("can2", Pose((0.4, 0.0, 0.215)))  # 1 cm into can0
+    assert b.colliding_pairs(sunk) == [("can0", "can2")]
+
+
+def test_held_object_moves_rigidly_and_collides_with_scene_not_fingers():
+    b = create_backend("pinocchio")
+    b.load(_stack_scene())
+    st = b.get_state().with_joints(b.home())
+    for i, y in enumerate((0.0, 0.3, -0.3)):
+        st = st.with_pose(f"can{i}", Pose((0.4, y, 0.075)))
+    b.set_state(st)
+    q = b.inverse_kinematics("gripper", Pose((0.4, 0.0, 0.075), SIDE), config=IKConfig(collision_free=False))
+    b.move_to(q)
+    assert not b.in_collision(), b.colliding_pairs()  # fingers around the can: no collision
+    b.grasp("gripper", "can0")
+    rel0 = b.forward_kinematics(q)["gripper"].relative(b.get_state().poses["can0"])
+    lifted = b.inverse_kinematics("gripper", Pose((0.4, 0.0, 0.3), SIDE), q_seed=q)
+    path = b.plan_motion(lifted)
+    for s in b.path_states(path[:: max(1, len(path) // 10)]):
+        rel = b.forward_kinematics(np.array(s.joints))["gripper"].relative(s.poses["can0"])
+        assert rel.is_close(rel0, 1e-9, 1e-9)
+    b.move_to(path[-1])
+    # carrying can0 into can1: the held can (not the gripper) is what collides
+    into = b.inverse_kinematics("gripper", Pose((0.4, 0.3, 0.2), SIDE), q_seed=lifted, config=IKConfig(collision_free=False))
+    assert b.config_collides(into)
+    assert ("can0", "can1") in b.colliding_pairs(b.get_state().with_joints(into).with_pose(
+        "can0", b.forward_kinematics(into)["gripper"] @ rel0))
+
+
+def test_set_state_round_trip_with_held_object():
+    b = create_backend("pinocchio")
+    b.load(_stack_scene())
+    st = b.get_state().with_joints(b.home())
+    for i, y in enumerate((0.0, 0.3, -0.3)):
+        st = st.with_pose(f"can{i}", Pose((0.4, y, 0.075)))
+    q = b.inverse_kinematics("gripper", Pose((0.4, 0.0, 0.075), SIDE), config=IKConfig(collision_free=False))
+    held = st.with_joints(q).with_held("gripper", "can0")
+    b.set_state(held)
+    out = b.get_state()
+    assert out.held == {"gripper": "can0"}
+    assert out.poses["can0"].is_close(held.poses["can0"], 1e-9, 1e-9)
