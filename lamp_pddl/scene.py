@@ -237,7 +237,7 @@ class Scene:
     @staticmethod
     def _from_dict(data: Any) -> "Scene":
         if not isinstance(data, dict):
-            raise InputError("", "a scene must be a mapping", "see docs/formats.md for the scene layout")
+            raise InputError("", "a scene must be a mapping", "see docs/formats.md in the lamp_pddl repository for the scene layout")
         schema = data.get("schema")
         if schema != SCENE_SCHEMA:
             raise InputError("schema", f"unsupported scene schema {schema!r}", f"set schema: {SCENE_SCHEMA}")
