@@ -188,16 +188,20 @@ def rotation_features(q: np.ndarray) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- Pose
-def _finite_tuple(values: Iterable[float], n: int, field: str) -> tuple[float, ...]:
+def finite_vector(values, n: int, field: str, fix: str = "replace NaN/inf by a finite number"
+                  ) -> tuple[float, ...]:
+    """``values`` as a tuple of ``n`` finite floats, else an InputError naming ``field``."""
     try:
-        arr = np.asarray(list(values), dtype=float).reshape(-1)
+        arr = np.asarray(values, dtype=float).reshape(-1)
     except (TypeError, ValueError) as exc:
         raise InputError(field, f"expected {n} numbers, got {values!r}", f"give {n} numbers") from exc
     if arr.shape != (n,):
         raise InputError(field, f"expected {n} numbers, got {arr.size}", f"give exactly {n} numbers")
     if not np.all(np.isfinite(arr)):
-        raise NonFiniteError(field, f"non-finite value in {arr.tolist()}", "replace NaN/inf by a finite number")
+        raise NonFiniteError(field, f"non-finite value in {arr.tolist()}", fix)
     return tuple(float(x) for x in arr)
+
+
 
 
 @dataclass(frozen=True)
@@ -213,8 +217,8 @@ class Pose:
     quaternion: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
 
     def __post_init__(self) -> None:
-        p = _finite_tuple(self.position, 3, "position")
-        q = _finite_tuple(self.quaternion, 4, "quaternion")
+        p = finite_vector(self.position, 3, "position")
+        q = finite_vector(self.quaternion, 4, "quaternion")
         norm = math.sqrt(sum(x * x for x in q))
         if abs(norm - 1.0) > QUAT_TOLERANCE:
             raise QuaternionError(
@@ -230,7 +234,7 @@ class Pose:
 
     @staticmethod
     def normalized(position, quaternion) -> "Pose":
-        q = _finite_tuple(quaternion, 4, "quaternion")
+        q = finite_vector(quaternion, 4, "quaternion")
         if math.sqrt(sum(x * x for x in q)) < 1e-9:
             raise InputError("quaternion", "zero quaternion", "give a non-zero (x, y, z, w)")
         return Pose(tuple(position), tuple(quat_canonical(np.array(q)).tolist()))

@@ -12,21 +12,15 @@ from typing import Any, Union
 
 import numpy as np
 
-from lamp_pddl.errors import InputError, NonFiniteError
+from lamp_pddl.errors import InputError
+from lamp_pddl.geometry import finite_vector
 
 
 def _positive(values, n: int, field: str) -> tuple[float, ...]:
-    try:
-        arr = np.asarray(values, dtype=float).reshape(-1)
-    except (TypeError, ValueError) as exc:
-        raise InputError(field, f"expected {n} numbers, got {values!r}", f"give {n} positive numbers") from exc
-    if arr.shape != (n,):
-        raise InputError(field, f"expected {n} numbers, got {arr.size}", f"give {n} positive numbers")
-    if not np.all(np.isfinite(arr)):
-        raise NonFiniteError(field, f"non-finite value in {arr.tolist()}", "use finite sizes in metres")
-    if np.any(arr <= 0):
-        raise InputError(field, f"sizes must be positive, got {arr.tolist()}", "use positive sizes in metres")
-    return tuple(float(x) for x in arr)
+    sizes = finite_vector(values, n, field, "use finite sizes in metres")
+    if min(sizes) <= 0:
+        raise InputError(field, f"sizes must be positive, got {list(sizes)}", "use positive sizes in metres")
+    return sizes
 
 
 @dataclass(frozen=True)
