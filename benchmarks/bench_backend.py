@@ -23,6 +23,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
+import dataclasses  # noqa: E402
 import platform  # noqa: E402
 import time  # noqa: E402
 
@@ -131,6 +132,9 @@ def rrt_queries(b, robot: str, n: int) -> list[tuple[np.ndarray, np.ndarray]]:
     lay = LAYOUT[robot]
     rng = np.random.default_rng(7)
     cfg = IKConfig(collision_free=True)
+    # a table-top query of a mobile manipulator is an arm motion with the base parked (driving
+    # is planned separately): the goal keeps the start's base, and planning uses arm_joints
+    goal_cfg = IKConfig(collision_free=True, active_joints=tuple(b.arm_joints))
     out = []
     for _ in range(50 * n):
         if len(out) == n:
@@ -140,7 +144,7 @@ def rrt_queries(b, robot: str, n: int) -> list[tuple[np.ndarray, np.ndarray]]:
                        lay["top"] + rng.uniform(0.08, 0.2)), TOP_DOWN) for s in (side, -side)]
         try:
             qa = b.inverse_kinematics("gripper", poses[0], config=cfg)
-            qb = b.inverse_kinematics("gripper", poses[1], q_seed=qa, config=cfg)
+            qb = b.inverse_kinematics("gripper", poses[1], q_seed=qa, config=goal_cfg)
         except IKFailure:
             continue
         out.append((qa, qb))
@@ -148,18 +152,14 @@ def rrt_queries(b, robot: str, n: int) -> list[tuple[np.ndarray, np.ndarray]]:
 
 
 def bench_rrt(robot: str, n: int, mcfg: MotionConfig) -> dict:
-    from ompl import util as ou
-
-    if not hasattr(bench_rrt, "seeded"):  # the backend ignores MotionConfig.seed; seed OMPL once
-        ou.RNG.setSeed(mcfg.seed + 1)
-        bench_rrt.seeded = True
     b = load(robot, "wall")
     queries = rrt_queries(b, robot, n)
     total, solve, simp, dense, ok, straight = [], [], [], [], 0, 0
-    for qa, qb in queries:
+    for k, (qa, qb) in enumerate(queries):
+        cfg = dataclasses.replace(mcfg, seed=k, active_joints=tuple(b.arm_joints))
         t0 = time.perf_counter()
         try:
-            b.plan_motion(qb, q_start=qa, config=mcfg)
+            b.plan_motion(qb, q_start=qa, config=cfg)
             ok += 1
         except MotionPlanningFailure:
             pass

@@ -142,6 +142,40 @@ def convexify(cmodel: pin.GeometryModel) -> None:
             g.geometry = g.geometry.convex
 
 
+def merge_hulls(cmodel: pin.GeometryModel, group_of) -> pin.GeometryModel:
+    """Replace each group of convex geometries on one joint by the convex hull of their union.
+
+    ``group_of(name)`` returns a group name or None (kept as is). Used for Tiago's hand, whose
+    locked fingers are 7-8 small links each: one hull per finger keeps the shape faithful
+    (a straight finger is nearly convex) and removes ~35 geometries from every query.
+    """
+    groups: dict[tuple[int, str], list[pin.GeometryObject]] = {}
+    out = pin.GeometryModel()
+    for g in cmodel.geometryObjects:
+        key = group_of(g.name)
+        if key is None or not isinstance(g.geometry, coal.ConvexBase):
+            out.addGeometryObject(g)
+        else:
+            groups.setdefault((g.parentJoint, key), []).append(g)
+    for (joint, key), members in sorted(groups.items()):
+        points = coal.StdVec_Vec3s()
+        for g in members:
+            pts = np.asarray(g.geometry.points())
+            for p in pts @ g.placement.rotation.T + g.placement.translation:
+                points.append(p)
+        hull = coal.ConvexBase.convexHull(points, True, "Qt")
+        out.addGeometryObject(pin.GeometryObject(f"{key}_0", joint, members[0].parentFrame,
+                                                 pin.SE3.Identity(), hull))
+    return out
+
+
+def _tiago_finger(name: str) -> str | None:
+    for finger in ("index", "little", "middle", "ring", "thumb"):
+        if name.startswith(f"hand_{finger}_"):
+            return f"hand_{finger}"
+    return None
+
+
 def _lock(model: pin.Model, cmodel: pin.GeometryModel, keep: set[str], q_ref: np.ndarray):
     lock_ids = [model.getJointId(n) for n in model.names[1:] if n not in keep]
     reduced, (rcmodel,) = pin.buildReducedModel(model, [cmodel], lock_ids, q_ref)
@@ -181,6 +215,7 @@ def build_tiago(base: Pose, use_never_pairs: bool = True) -> RobotModel:
     q_ref = pin.neutral(model)
     model, cmodel = _lock(model, cmodel, {"root_joint", "torso_lift_joint", *TIAGO_ARM}, q_ref)
     convexify(cmodel)
+    cmodel = merge_hulls(cmodel, _tiago_finger)
     reroot(model, cmodel, base)
     grasp = model.getFrameId("hand_grasping_frame")
     gframe = model.frames[grasp]
