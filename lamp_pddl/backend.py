@@ -99,6 +99,10 @@ class Backend(Protocol):
     def joint_limits(self) -> tuple[np.ndarray, np.ndarray]: ...
 
     @property
+    def joint_kinds(self) -> tuple[str, ...]:
+        """Per joint ``"revolute"`` (radians) or ``"linear"`` (metres): sets its step limit."""
+
+    @property
     def arm_joints(self) -> tuple[str, ...]:
         """Joints that move the gripper relative to the robot's base (all, for a fixed arm);
         pass them as ``active_joints`` to manipulate without driving."""

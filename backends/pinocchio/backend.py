@@ -96,6 +96,10 @@ class PinocchioBackend:
         return self._lower.copy(), self._upper.copy()
 
     @property
+    def joint_kinds(self) -> tuple[str, ...]:
+        return self._need()[0].kinds
+
+    @property
     def arm_joints(self) -> tuple[str, ...]:
         robot = self._need()[0]
         return robot.arm_joints or robot.joint_names
