@@ -48,7 +48,7 @@ def check_pddl_name(name: Any, field_name: str) -> str:
     return name
 
 
-def _pose(data: Any, field_name: str) -> Pose:
+def parse_pose(data: Any, field_name: str) -> Pose:
     """Parse a pose from ``{position: [..], quaternion: [..]}`` or a 7-list."""
     try:
         if isinstance(data, Pose):
@@ -254,15 +254,15 @@ class Scene:
             spec = ObjectSpec.from_dict(f, f"fixed[{i}]")
             if "pose" not in f:
                 raise InputError(f"fixed[{i}].pose", "missing", "give the fixed object's world pose")
-            fixed.append(FixedObject(spec, _pose(f["pose"], f"fixed[{i}].pose")))
+            fixed.append(FixedObject(spec, parse_pose(f["pose"], f"fixed[{i}].pose")))
         movable = [ObjectSpec.from_dict(m, f"movable[{i}]") for i, m in enumerate(data.get("movable") or [])]
         frames = []
         for i, fr in enumerate(data.get("frames") or []):
             if not isinstance(fr, dict) or "name" not in fr or "pose" not in fr:
                 raise InputError(f"frames[{i}]", "a frame needs 'name' and 'pose'", "write {name: ..., pose: ...}")
-            frames.append((fr["name"], _pose(fr["pose"], f"frames[{i}].pose")))
+            frames.append((fr["name"], parse_pose(fr["pose"], f"frames[{i}].pose")))
         return Scene(data["name"], tuple(data["types"]), tuple(fixed), tuple(movable),
-                     RobotSpec(robot["model"], _pose(robot.get("base_pose", {}), "robot.base_pose")),
+                     RobotSpec(robot["model"], parse_pose(robot.get("base_pose", {}), "robot.base_pose")),
                      tuple(frames))
 
 

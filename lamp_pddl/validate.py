@@ -79,8 +79,12 @@ def _relative(p_a, q_a, p_b, q_b):
 
 
 def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = ValidationConfig(),
-                        joint_kinds: tuple[str, ...] | None = None) -> ValidationResult:
-    """Validate ``traj`` in ``backend`` (already loaded with the trajectory's scene)."""
+                        joint_kinds: tuple[str, ...] | None = None, task=None) -> ValidationResult:
+    """Validate ``traj`` in ``backend`` (already loaded with the trajectory's scene).
+
+    With a ``task`` (:class:`lamp_pddl.task.Task`), the first state must be the task's initial
+    state (``initial_mismatch``) and the last must meet its goal geometrically (``goal_missed``).
+    """
     scene = backend.scene
     kinds = joint_kinds or tuple(getattr(backend, "joint_kinds", ("revolute",) * traj.joints.shape[1]))
     limits = np.array([config.max_linear_step if k == LINEAR else config.max_joint_step for k in kinds])
@@ -96,6 +100,14 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
     def fail(t, check, bodies, reason):
         return ValidationResult(False, t, check, tuple(sorted(bodies)), reason, t, counts)
 
+    if task is not None:
+        first = traj.state(0)
+        for name, pose in task.initial.poses.items():
+            dp, da = pose.distance(first.poses[name]) if name in first.poses else (np.inf, np.inf)
+            if dp > 1e-6 or da > 1e-5:
+                return fail(0, "initial_mismatch", [name], f"{name} does not start at the task's initial pose")
+        if np.max(np.abs(np.array(task.initial.joints) - traj.joints[0]), initial=0.0) > 1e-6:
+            return fail(0, "initial_mismatch", ["robot"], "the robot does not start at the task's initial joints")
     for t in range(traj.n_steps):
         q = traj.joints[t]
         fk = backend.forward_kinematics(q)
@@ -163,4 +175,10 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
             bodies = sorted({n for pair in pairs for n in pair})
             return fail(t, "collision", bodies, "in collision: " + "; ".join(f"{a}-{b}" for a, b in pairs))
         tcp_prev = tcp
+    if task is not None and task.goal is not None:
+        from lamp_pddl.task import goal_satisfied
+
+        ok, problems = goal_satisfied(task, traj.state(traj.n_steps - 1), config.support)
+        if not ok:
+            return fail(traj.n_steps - 1, "goal_missed", [], "; ".join(problems))
     return ValidationResult(True, None, "", (), "", traj.n_steps, counts)

@@ -103,3 +103,49 @@ def test_recorded_frames_must_match_kinematics(demo):
     lp[7, 0, 0] += 0.01
     result = validate_trajectory(b, _with(tr, link_poses=lp))
     assert not result.valid and result.check == "kinematics" and result.step == 7
+
+
+# ---------------------------------------------------------------- with a task (CLI too)
+from lamp_pddl.task import PoseGoal, RegionGoal, Task  # noqa: E402
+
+
+def _task(b, tr, goal):
+    return Task("carry", "test", b.scene, tr.state(0).with_held("gripper", None), goal)
+
+
+def test_goal_met_and_missed(demo, tmp_path):
+    b, tr = demo
+    placed = tr.state(tr.n_steps - 1).poses["can1"]
+    good = _task(b, tr, RegionGoal(on=(("can1", "table"),)))
+    assert validate_trajectory(b, tr, task=good).valid
+    assert validate_trajectory(b, tr, task=_task(b, tr, PoseGoal((("can1", placed),)))).valid
+    wrong = _task(b, tr, PoseGoal((("can1", Pose((0.4, 0.25, 0.075))),)))
+    result = validate_trajectory(b, tr, task=wrong)
+    assert not result.valid and result.check == "goal_missed" and "can1" in result.reason
+
+
+def test_initial_state_must_match(demo):
+    b, tr = demo
+    task = Task("x", "test", b.scene, tr.state(0).with_pose("can2", Pose((0.6, -0.2, 0.075))), None)
+    result = validate_trajectory(b, tr, task=task)
+    assert not result.valid and result.check == "initial_mismatch" and result.bodies == ("can2",)
+
+
+def test_cli_validate_exit_codes(demo, tmp_path, capsys):
+    import json
+
+    from lamp_pddl.cli.main import main
+
+    b, tr = demo
+    _task(b, tr, RegionGoal(on=(("can1", "table"),))).save(tmp_path / "task.yaml")
+    (tmp_path / "ok.npz").write_bytes(tr.to_npz_bytes())
+    assert main(["validate", str(tmp_path / "task.yaml"), str(tmp_path / "ok.npz"), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["valid"] is True
+    keep = np.r_[0:10, 20:tr.n_steps]
+    bad = _with(tr, poses=tr.poses[keep], link_poses=tr.link_poses[keep], joints=tr.joints[keep], held=tr.held[keep])
+    (tmp_path / "bad.npz").write_bytes(bad.to_npz_bytes())
+    assert main(["validate", str(tmp_path / "task.yaml"), str(tmp_path / "bad.npz")]) == 1
+    assert "invalid at step 10 [teleport]" in capsys.readouterr().out
+    (tmp_path / "cut.npz").write_bytes(tr.to_npz_bytes()[:200])
+    assert main(["validate", str(tmp_path / "task.yaml"), str(tmp_path / "cut.npz")]) == 2
+    assert "truncated or corrupt" in capsys.readouterr().err

@@ -52,6 +52,23 @@ def _cmd_check_backend(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from lamp_pddl.dataset import Trajectory
+    from lamp_pddl.task import Task
+    from lamp_pddl.validate import ValidationConfig, validate_trajectory
+
+    task = Task.load(args.task)
+    traj = Trajectory.load(args.trajectory)
+    backend = BACKENDS.get(args.backend)()
+    backend.load(task.scene)
+    result = validate_trajectory(backend, traj, ValidationConfig(), task=task)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2))
+    else:
+        print(result)
+    return 0 if result.valid else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="lamp-pddl", description=lamp_pddl.__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"lamp-pddl {lamp_pddl.__version__}")
@@ -67,6 +84,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=_cmd_check_backend)
+
+    p = sub.add_parser("validate", help="check a trajectory against a task: no teleports, no collisions, "
+                                        "rigid carrying, supported releases, goal met")
+    p.add_argument("task", help="task YAML (lamp_pddl.task/1)")
+    p.add_argument("trajectory", help="trajectory .npz (lamp_pddl.demo/1)")
+    p.add_argument("--backend", default="pinocchio")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(func=_cmd_validate)
     return parser
 
 

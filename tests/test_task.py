@@ -1,0 +1,78 @@
+"""Task files and geometric goal checks for the three goal forms."""
+import numpy as np
+import pytest
+
+from lamp_pddl import Box, Cylinder, FixedObject, ObjectSpec, Pose, RobotSpec, Scene, WorldState
+from lamp_pddl.errors import InputError
+from lamp_pddl.task import GoalTolerance, PoseGoal, RegionGoal, StructureGoal, Task, goal_satisfied, pose_error
+
+PLANK = Box((0.117, 0.023, 0.0078))
+
+
+def _scene():
+    table = FixedObject(ObjectSpec("table", "table", Box((0.9, 0.9, 0.05))), Pose((0.5, 0, -0.025)))
+    planks = tuple(ObjectSpec(f"plank{i}", "plank", PLANK) for i in range(3))
+    can = ObjectSpec("can1", "can", Cylinder(0.0325, 0.15), "z")
+    return Scene("t", ("table", "plank", "can"), (table,), planks + (can,), RobotSpec("panda"))
+
+
+def _state(**poses):
+    base = {f"plank{i}": Pose((0.3 + 0.15 * i, -0.3, 0.0039)) for i in range(3)}
+    base["can1"] = Pose((0.5, 0.3, 0.075))
+    base.update(poses)
+    return WorldState(base, (0.0,) * 7, {"gripper": None})
+
+
+def test_round_trip(tmp_path):
+    goals = [StructureGoal(Pose((0.5, 0, 0)), (("plank", Pose((0, 0, 0.0039))),), GoalTolerance(0.005, 0.05)),
+             RegionGoal(on=(("can1", "table"),), inside=(("plank0", Pose((0.5, 0.0, 0.05)), (0.2, 0.2, 0.1)),)),
+             PoseGoal((("can1", Pose((0.4, 0.0, 0.075))),)), None]
+    for i, goal in enumerate(goals):
+        task = Task(f"t{i}", "test", _scene(), _state(), goal, "a test")
+        path = task.save(tmp_path / f"t{i}.yaml")
+        assert Task.load(path) == task
+
+
+def test_structure_goal_accepts_any_assignment_and_symmetric_turns():
+    slots = (("plank", Pose((0.0, 0.0, 0.0039))), ("plank", Pose((0.0, 0.1, 0.0039))))
+    goal = StructureGoal(Pose((0.5, 0.0, 0.0)), slots)
+    task = Task("s", "keva", _scene(), _state(), goal)
+    assert not goal_satisfied(task, _state())[0]
+    flipped = Pose((0.5, 0.1, 0.0039), (0.0, 0.0, 1.0, 0.0))  # 180 deg about z: the same plank
+    state = _state(plank2=Pose((0.5, 0.0, 0.0039)), plank0=flipped)
+    assert goal_satisfied(task, state) == (True, [])
+    turned = Pose.from_xyz_rpy(0.5, 0.1, 0.0039, yaw=np.pi / 2)
+    ok, why = goal_satisfied(task, _state(plank2=Pose((0.5, 0.0, 0.0039)), plank0=turned))
+    assert not ok and "1 of 2" in why[0]
+
+
+def test_region_goal_needs_support_on_the_named_body():
+    task = Task("r", "cafe", _scene(), _state(), RegionGoal(on=(("can1", "table"),)))
+    assert goal_satisfied(task, _state())[0]
+    ok, why = goal_satisfied(task, _state(can1=Pose((0.5, 0.3, 0.2))))
+    assert not ok and "can1" in why[0]
+    inside = Task("i", "packing", _scene(), _state(), RegionGoal(inside=(("can1", Pose((0.5, 0.3, 0.1)), (0.15, 0.15, 0.2)),)))
+    assert goal_satisfied(inside, _state())[0]
+    assert not goal_satisfied(inside, _state(can1=Pose((0.3, 0.3, 0.075))))[0]
+
+
+def test_cylinder_pose_error_ignores_spin_about_its_axis():
+    can = _scene().body("can1")
+    a = Pose((0, 0, 0))
+    assert pose_error(can, Pose.from_xyz_rpy(yaw=1.0), a) == pytest.approx((0.0, 0.0), abs=1e-7)
+    assert pose_error(can, Pose.from_xyz_rpy(roll=0.5), a)[1] == pytest.approx(0.5)
+
+
+def test_bad_task_inputs():
+    with pytest.raises(InputError, match="names not in the scene"):
+        Task("x", "d", _scene(), _state(), PoseGoal((("ghost", Pose()),)))
+    data = Task("x", "d", _scene(), _state(), None).to_dict()
+    data["goal"] = {"kind": "teleport"}
+    with pytest.raises(InputError, match="unknown goal kind") as info:
+        Task.from_dict(data, "x.yaml")
+    assert "x.yaml" in str(info.value)
+    data["goal"] = None
+    data["initial"]["poses"]["can1"] = {"position": [0, 0, float("nan")]}
+    with pytest.raises(InputError) as info:
+        Task.from_dict(data)
+    assert info.value.field == "initial.poses.can1.position"
