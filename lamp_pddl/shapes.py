@@ -145,8 +145,57 @@ class Mesh:
         return {"kind": "mesh", "path": self.path, "extents": list(self.extents), "scale": list(self.scale)}
 
 
-Shape = Union[Box, Cylinder, Mesh]
-SHAPE_KINDS = ("box", "cylinder", "mesh")
+@dataclass(frozen=True)
+class Tray:
+    """An open-top box (the packing box): a floor and four walls of thickness ``wall``.
+
+    ``size`` is the *outer* extent (x, y, z), centred on the body frame like a Box; the
+    cavity is ``size - 2 * wall`` wide and open at the top. Fixed scenery only.
+    """
+
+    size: tuple[float, float, float]
+    wall: float = 0.01
+
+    def __post_init__(self):
+        object.__setattr__(self, "size", _positive(self.size, 3, "size"))
+        (w,) = _positive([self.wall], 1, "wall")
+        if 2 * w >= min(self.size[:2]) or w >= self.size[2]:
+            raise InputError("wall", f"wall {w} leaves no cavity in {self.size}", "use a thinner wall")
+        object.__setattr__(self, "wall", w)
+
+    def parts(self) -> list[tuple[tuple[float, float, float], Box]]:
+        """(centre offset, box) of the floor and the four walls, in the tray frame."""
+        sx, sy, sz = self.size
+        w = self.wall
+        return [((0.0, 0.0, -sz / 2 + w / 2), Box((sx, sy, w))),
+                ((sx / 2 - w / 2, 0.0, 0.0), Box((w, sy, sz))), ((-sx / 2 + w / 2, 0.0, 0.0), Box((w, sy, sz))),
+                ((0.0, sy / 2 - w / 2, 0.0), Box((sx - 2 * w, w, sz))),
+                ((0.0, -sy / 2 + w / 2, 0.0), Box((sx - 2 * w, w, sz)))]
+
+    @property
+    def half_extents(self) -> np.ndarray:
+        return 0.5 * np.array(self.size)
+
+    def surface_points(self, spacing: float = 0.01) -> np.ndarray:
+        return np.concatenate([b.surface_points(spacing) + np.array(c) for c, b in self.parts()])
+
+    def contains(self, pts: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        pts = np.asarray(pts, float)
+        inside = np.zeros(pts.shape[:-1], dtype=bool)
+        for c, b in self.parts():
+            inside |= b.contains(pts - np.array(c), margin)
+        return inside
+
+    @property
+    def bounding_radius(self) -> float:
+        return float(np.linalg.norm(self.half_extents))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "tray", "size": list(self.size), "wall": self.wall}
+
+
+Shape = Union[Box, Cylinder, Mesh, Tray]
+SHAPE_KINDS = ("box", "cylinder", "mesh", "tray")
 
 
 def shape_from_dict(data: Any, field: str = "shape") -> Shape:
@@ -160,6 +209,8 @@ def shape_from_dict(data: Any, field: str = "shape") -> Shape:
             return Box(_require(data, "size"))
         if kind == "cylinder":
             return Cylinder(_require(data, "radius"), _require(data, "height"))
+        if kind == "tray":
+            return Tray(_require(data, "size"), _require(data, "wall"))
         if kind == "mesh":
             return Mesh(_require(data, "path"), _require(data, "extents"), data.get("scale", (1.0, 1.0, 1.0)))
     except InputError as err:

@@ -234,3 +234,14 @@ def test_shape_from_dict_parses_each_kind():
     assert shape_from_dict({"kind": "cylinder", "radius": 0.5, "height": 2}) == Cylinder(0.5, 2)
     m = shape_from_dict({"kind": "mesh", "path": "t.stl", "extents": [1, 2, 3], "scale": [2, 2, 2]})
     assert m == Mesh("t.stl", (1, 2, 3), (2, 2, 2))
+
+
+def test_tray_is_open_on_top_and_round_trips():
+    from lamp_pddl.shapes import Tray, shape_from_dict
+
+    tray = Tray((0.17, 0.17, 0.1), 0.01)
+    assert shape_from_dict(tray.to_dict()) == tray
+    inside = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -0.0475], [0.08, 0.0, 0.0], [0.0, 0.0, 0.06]])
+    assert tray.contains(inside).tolist() == [False, True, True, False]
+    with pytest.raises(InputError, match="wall"):
+        Tray((0.1, 0.1, 0.1), 0.06)

@@ -282,3 +282,14 @@ def test_inside_margin():
     assert _inside_margin(seg, np.array([0.5, 0.0])) < SupportConfig().com_margin
     # a single point
     assert _inside_margin(np.array([[1.0, 1.0]]), np.array([1.0, 2.0])) == pytest.approx(-1.0)
+
+
+def test_can_inside_a_tray_rests_on_its_floor():
+    from lamp_pddl.shapes import Tray
+
+    tray = ObjectSpec("box1", "box", Tray((0.17, 0.17, 0.1), 0.01))
+    can = ObjectSpec("can1", "can", Cylinder(0.0325, 0.15))
+    tray_pose = Pose((0.5, 0.0, 0.05))
+    on_floor = Pose((0.5 + 0.0375, 0.0375, 0.01 + 0.075))
+    assert check_support(can, on_floor, [(tray, tray_pose)]).supporters == ("box1",)
+    assert not check_support(can, Pose((0.5, 0.0, 0.2)), [(tray, tray_pose)]).supported

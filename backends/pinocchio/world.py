@@ -26,7 +26,7 @@ import pinocchio as pin
 
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import Scene
-from lamp_pddl.shapes import Box, Cylinder, Mesh, Shape
+from lamp_pddl.shapes import Box, Cylinder, Mesh, Shape, Tray
 
 from lamp_pddl.backends.pinocchio.robots import RobotModel
 
@@ -73,10 +73,14 @@ class CollisionWorld:
             self.owner.append(g.name.rsplit("_", 1)[0])
         self.index: dict[str, int] = {}
         for f in scene.fixed:
-            self.index[f.name] = gm.addGeometryObject(
-                pin.GeometryObject(f.name, 0, 0, se3(f.pose), coal_shape(f.spec.shape, mesh_base)))
-            self.kind.append(FIXED)
-            self.owner.append(f.name)
+            parts = f.spec.shape.parts() if isinstance(f.spec.shape, Tray) else [((0.0, 0.0, 0.0), f.spec.shape)]
+            for k, (offset, shape) in enumerate(parts):
+                placement = se3(f.pose @ Pose(offset))
+                name = f.name if len(parts) == 1 else f"{f.name}#{k}"
+                self.index[name] = gm.addGeometryObject(
+                    pin.GeometryObject(name, 0, 0, placement, coal_shape(shape, mesh_base)))
+                self.kind.append(FIXED)
+                self.owner.append(f.name)
         for m in scene.movable:
             self.index[m.name] = gm.addGeometryObject(
                 pin.GeometryObject(m.name, 0, 0, pin.SE3.Identity(), coal_shape(m.shape)))
