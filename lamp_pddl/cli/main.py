@@ -7,7 +7,7 @@ import sys
 from typing import Sequence
 
 import lamp_pddl
-from lamp_pddl.errors import LampError, UnknownBackendError
+from lamp_pddl.errors import InputError, LampError, UnknownBackendError
 from lamp_pddl.registry import BACKENDS
 
 
@@ -69,6 +69,27 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     return 0 if result.valid else 1
 
 
+def _cmd_demos(args: argparse.Namespace) -> int:
+    from lamp_pddl.demos import DemoConfig, generate_dataset
+    from lamp_pddl.demos_summary import format_summary
+
+    if args.n < 1 or args.jobs < 1:
+        raise InputError("-n/--jobs", "must be at least 1", "give positive counts")
+    cfg = DemoConfig(args.domain, args.n, args.seed, args.jobs)
+    summary = generate_dataset(cfg, args.output, quiet=args.quiet)
+    print(json.dumps(summary, indent=2) if args.json else format_summary(summary))
+    return 0
+
+
+def _cmd_inspect(args: argparse.Namespace) -> int:
+    from lamp_pddl.dataset import Dataset
+    from lamp_pddl.demos_summary import format_summary, summarize
+
+    summary = summarize(Dataset.open(args.dataset))
+    print(json.dumps(summary, indent=2) if args.json else format_summary(summary))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="lamp-pddl", description=lamp_pddl.__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"lamp-pddl {lamp_pddl.__version__}")
@@ -92,6 +113,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--backend", default="pinocchio")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=_cmd_validate)
+
+    from lamp_pddl.domains import domain_names
+
+    p = sub.add_parser("demos", help="generate scripted demonstrations of a domain's training tasks")
+    p.add_argument("domain", choices=domain_names())
+    p.add_argument("-n", type=int, required=True, help="number of demos")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
+    p.add_argument("-o", "--output", required=True, help="dataset directory (resumed if it exists)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="machine-readable summary")
+    p.set_defaults(func=_cmd_demos)
+
+    p = sub.add_parser("inspect", help="print statistics of a dataset")
+    p.add_argument("dataset")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_inspect)
     return parser
 
 
