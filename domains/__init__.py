@@ -8,6 +8,10 @@ from __future__ import annotations
 import importlib
 
 DOMAIN_MODULES = {
+    "cafe": "lamp_pddl.domains.cafe",
+    "dinner": "lamp_pddl.domains.dinner",
+    "jenga": "lamp_pddl.domains.jenga",
+    "keva": "lamp_pddl.domains.keva",
     "packing": "lamp_pddl.domains.packing",
 }
 
