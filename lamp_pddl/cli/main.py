@@ -90,6 +90,34 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_problem(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from lamp_pddl.domains import get_domain
+
+    domain = get_domain(args.domain)
+    builders = domain.test_tasks()
+    if args.list:
+        for name, build in builders.items():
+            task = build()
+            print(f"{name:<28} {len(task.scene.movable):>3} objects  {task.goal.kind if task.goal else '-':<9} "
+                  f"{task.description}")
+        return 0
+    names = sorted(builders) if args.name == "all" else [args.name]
+    unknown = [n for n in names if n not in builders]
+    if unknown:
+        raise InputError("NAME", f"domain {args.domain} has no test task {unknown[0]!r}",
+                         f"see `lamp-pddl problem {args.domain} --list`")
+    if not args.output:
+        raise InputError("-o", "missing", "give an output file (or a directory with NAME=all)")
+    for name in names:
+        out = Path(args.output) / f"{name}.yaml" if args.name == "all" else Path(args.output)
+        builders[name]().save(out)
+        if not args.quiet:
+            print(out)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="lamp-pddl", description=lamp_pddl.__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"lamp-pddl {lamp_pddl.__version__}")
@@ -125,6 +153,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="machine-readable summary")
     p.set_defaults(func=_cmd_demos)
+
+    p = sub.add_parser("problem", help="list or write a domain's test tasks (YAML)")
+    p.add_argument("domain", choices=domain_names())
+    p.add_argument("name", nargs="?", help="task name, or 'all' to write every task into the -o directory")
+    p.add_argument("--list", action="store_true", help="list the domain's test tasks")
+    p.add_argument("-o", "--output", help="output file (or directory for 'all')")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=_cmd_problem)
 
     p = sub.add_parser("inspect", help="print statistics of a dataset")
     p.add_argument("dataset")
