@@ -131,20 +131,24 @@ class PinocchioBackend:
         if q.shape != (robot.dof,):
             raise InputError("joints", f"expected {robot.dof} joint values for {robot.name}, got {q.size}",
                              f"give values for {list(robot.joint_names)}")
-        for g_idx in list(world.held):
+        for g, obj in state.held.items():
+            if g not in robot.grippers:
+                raise InputError(f"held.{g}", f"robot {robot.name} has no gripper {g!r}",
+                                 f"use one of {sorted(robot.grippers)}")
+        keep = {(gripper, world.owner[g_idx]) for g_idx, gripper in world.held.items()}
+        keep &= {(g, o) for g, o in state.held.items() if o is not None}
+        for g_idx, gripper in list(world.held.items()):
             obj = world.owner[g_idx]
-            world.detach(obj, state.poses[obj])
+            if (gripper, obj) not in keep:
+                world.detach(obj, state.poses[obj])
         self._q = q.copy()
         self._poses = dict(state.poses)
         self._held = {g: None for g in robot.grippers}
         for name, pose in self._poses.items():
             world.set_object_pose(name, pose)
         for g, obj in state.held.items():
-            if g not in robot.grippers:
-                raise InputError(f"held.{g}", f"robot {robot.name} has no gripper {g!r}",
-                                 f"use one of {sorted(robot.grippers)}")
             if obj is not None:
-                self._attach(g, obj)
+                self._attach(g, obj)  # held before too: only the grasp transform is updated
 
     def _attach(self, gripper: str, obj: str) -> None:
         robot, world = self._need()

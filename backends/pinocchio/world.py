@@ -163,14 +163,16 @@ class CollisionWorld:
             self.gmodel.geometryObjects[g].placement = se3(pose)
 
     def attach(self, name: str, gripper: str, tcp_to_obj: Pose) -> None:
+        """Hold ``name`` in ``gripper`` at ``tcp_to_obj``; re-holding only moves the grasp."""
         g = self.index[name]
         frame = self.model.frames[self.robot.grippers[gripper]]
         geom = self.gmodel.geometryObjects[g]
         geom.parentJoint = frame.parentJoint
         geom.parentFrame = self.robot.grippers[gripper]
         geom.placement = frame.placement * se3(tcp_to_obj)
-        self.held[g] = gripper
-        self.refresh_masks()
+        if self.held.get(g) != gripper:  # the pair masks depend only on who holds what
+            self.held[g] = gripper
+            self.refresh_masks()
 
     def detach(self, name: str, world_pose: Pose) -> None:
         g = self.index[name]
