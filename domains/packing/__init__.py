@@ -25,6 +25,8 @@ BOX_CENTRE = (0.55, -0.25)
 GRASP_DEPTH = 0.03
 """The tool point sits this far below the can's top: fingertips grip the upper rim."""
 MAX_CANS = 4
+PANDA_REACH = 0.72
+"""Cans start within this distance (m) of the Panda's base, so test tasks are reachable."""
 
 
 def _scene(n_cans: int, robot: str) -> Scene:
@@ -46,6 +48,8 @@ def _table_spot(rng: np.random.Generator, taken: list[np.ndarray]) -> np.ndarray
     """A can position on the table, clear of the box and of other cans."""
     for _ in range(1000):
         xy = np.array([rng.uniform(0.3, 0.85), rng.uniform(-0.05, 0.4)])
+        if np.linalg.norm(xy) > PANDA_REACH:
+            continue
         if all(np.linalg.norm(xy - t) > 2 * CAN_R + 0.04 for t in taken):
             return xy
     raise RuntimeError("no free table spot")
@@ -124,6 +128,19 @@ class PackingDomain:
         goal = RegionGoal(on=tuple((c, "box1") for c in names), inside=tuple((c, region, size) for c in names))
         return Task(f"pack{n_cans}_layout{layout}", self.name, scene, init, goal,
                     f"put all {n_cans} cans into the box")
+
+
+def goal_configuration(task: Task) -> WorldState:
+    """A state meeting a packing test task's goal: cans in the cavity's quadrants (2 x 2).
+
+    It shows that every goal is geometrically feasible; planners find their own placements.
+    """
+    offset = CAVITY / 4
+    slots = [(sx * offset, sy * offset) for sx in (-1, 1) for sy in (-1, 1)]
+    poses = dict(task.initial.poses)
+    for name, (dx, dy) in zip(task.scene.movable_names(), slots):
+        poses[name] = Pose((BOX_CENTRE[0] + dx, BOX_CENTRE[1] + dy, WALL + CAN_H / 2 + 0.0005))
+    return WorldState(poses, task.initial.joints, {"gripper": None})
 
 
 DOMAIN = PackingDomain()

@@ -44,3 +44,31 @@ def test_test_tasks_1_to_4_cans(tmp_path):
         assert task.scene.robot.model == "panda"
         _supported_and_free(task)
         assert Task.load(task.save(tmp_path / f"{name}.yaml")) == task
+
+
+def test_every_goal_is_feasible():
+    from lamp_pddl.domains.packing import goal_configuration
+
+    b = create_backend("pinocchio")
+    for build in DOMAIN.test_tasks().values():
+        task = build()
+        goal = goal_configuration(task)
+        assert goal_satisfied(task, goal) == (True, [])
+        b.load(task.scene)
+        b.set_state(goal)
+        assert not b.in_collision(), b.colliding_pairs()
+
+
+def test_the_panda_can_reach_every_can_from_above():
+    from lamp_pddl.backend import IKConfig
+    from lamp_pddl.domains.base import top_down
+    from lamp_pddl.geometry import Pose
+
+    b = create_backend("pinocchio")
+    for build in DOMAIN.test_tasks().values():
+        task = build()
+        b.load(task.scene)
+        b.set_state(task.initial)
+        for name, pose in task.initial.poses.items():
+            above = Pose((pose.position[0], pose.position[1], pose.position[2] + 0.125), top_down(0.0))
+            b.inverse_kinematics("gripper", above, config=IKConfig(collision_free=False))  # raises if not
