@@ -70,3 +70,11 @@ def test_inspect(datasets, capsys):
     assert s["domain"] == "packing" and s["demos"] == 8 and s["robot"] == "free_gripper"
     assert main(["inspect", str(a)]) == 0
     assert "8 (" in capsys.readouterr().out
+
+
+def test_validate_dataset_cli(datasets, capsys):
+    a, _ = datasets
+    assert main(["validate", "--dataset", str(a), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["demos"] == 8 and report["invalid"] == 0
+    assert main(["validate"]) == 2

@@ -57,6 +57,10 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     from lamp_pddl.task import Task
     from lamp_pddl.validate import ValidationConfig, validate_trajectory
 
+    if args.dataset:
+        return _validate_dataset(args)
+    if not args.task or not args.trajectory:
+        raise InputError("TASK TRAJECTORY", "missing", "give a task and a trajectory, or --dataset DIR")
     task = Task.load(args.task)
     traj = Trajectory.load(args.trajectory)
     backend = BACKENDS.get(args.backend)()
@@ -118,6 +122,33 @@ def _cmd_problem(args: argparse.Namespace) -> int:
     return 0
 
 
+def _validate_dataset(args: argparse.Namespace) -> int:
+    """Every demo passes the motion checks; successful ones also reach their task's goal."""
+    from lamp_pddl.dataset import Dataset
+    from lamp_pddl.task import Task
+    from lamp_pddl.validate import ValidationConfig, validate_trajectory
+
+    ds = Dataset.open(args.dataset)
+    backend = BACKENDS.get(args.backend)()
+    backend.load(ds.manifest.scene)
+    cfg = ValidationConfig.from_resolution(ds.manifest.resolution)
+    rows = []
+    for i, traj in ds:
+        task = Task.load(ds.task_path(i))
+        backend.load(task.scene)
+        result = validate_trajectory(backend, traj, cfg, task=task if traj.success else None)
+        rows.append({"demo": i, "success": traj.success, **result.to_dict()})
+    bad = [r for r in rows if not r["valid"]]
+    if args.json:
+        print(json.dumps({"demos": len(rows), "invalid": len(bad), "results": rows}, indent=2))
+    else:
+        for r in bad:
+            print(f"demo {r['demo']:05d}: invalid at step {r['step']} [{r['check']}] {r['reason']}")
+        print(f"{len(rows) - len(bad)} valid, {len(bad)} invalid of {len(rows)} demos "
+              f"({sum(r['success'] for r in rows)} successful, checked against their goals)")
+    return 1 if bad else 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="lamp-pddl", description=lamp_pddl.__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"lamp-pddl {lamp_pddl.__version__}")
@@ -136,8 +167,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("validate", help="check a trajectory against a task: no teleports, no collisions, "
                                         "rigid carrying, supported releases, goal met")
-    p.add_argument("task", help="task YAML (lamp_pddl.task/1)")
-    p.add_argument("trajectory", help="trajectory .npz (lamp_pddl.demo/1)")
+    p.add_argument("task", nargs="?", help="task YAML (lamp_pddl.task/1)")
+    p.add_argument("trajectory", nargs="?", help="trajectory .npz (lamp_pddl.demo/1)")
+    p.add_argument("--dataset", help="validate every demo of this dataset directory instead")
     p.add_argument("--backend", default="pinocchio")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=_cmd_validate)
