@@ -50,8 +50,9 @@ class MotionConfig:
     timeout: float = 5.0
     """Seconds OMPL may search per attempt."""
     attempts: int = 3
-    simplify_time: float = 0.05
-    """Seconds OMPL may spend shortening the path (0 disables)."""
+    simplify: bool = True
+    """Shorten OMPL's path (vertex reduction + rope shortcutting, both bounded by step counts,
+    never by wall-clock time, so the result does not depend on machine load)."""
     validity_resolution: float = 0.002
     """OMPL's edge-check resolution as a fraction of the space extent (see dependency notes)."""
     max_joint_step: float = 0.02

@@ -3,7 +3,7 @@
 OMPL checks edges at ``validity_resolution`` (a fraction of the space extent); the dependency
 notes show that 0.01 lets paths clip obstacles, so after OMPL returns, the path is
 
-1. simplified (time-bounded),
+1. simplified (step-bounded passes, so the result never depends on machine load),
 2. densified so no step moves a revolute joint more than ``max_joint_step``, a linear
    coordinate more than ``max_linear_step`` or the gripper more than ``max_gripper_step``,
 3. re-checked state by state with our own collision checker; a path failing the re-check is
@@ -126,6 +126,9 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
         raise MotionPlanningFailure("start and goal differ in joints outside active_joints", None,
                                     "inactive_joints_differ")
     ob, og, ou = _ompl()
+    # before any OMPL object exists: the path simplifier and samplers take their seeds at
+    # construction, so seeding later would let earlier queries leak into this one
+    _seed_ompl(ou, cfg.seed)
     n = len(dims)
     space = ob.RealVectorStateSpace(n)
     bounds = ob.RealVectorBounds(n)
@@ -156,7 +159,6 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
         raise MotionPlanningFailure(f"OMPL has no planner {cfg.planner!r}", None, "unknown_planner")
     partial = None
     reason = "timeout"
-    _seed_ompl(ou, cfg.seed)
     for _attempt in range(cfg.attempts):
         ss.clear()
         ss.setStartAndGoalStates(start, goal)
@@ -170,13 +172,12 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
             continue
         t0 = time.perf_counter()
         p = ss.getSolutionPath()
-        if cfg.simplify_time > 0:
-            # OMPL's time-bounded simplify() overran its budget 4x here; these two passes are
-            # each bounded by their step counts, and the second runs only if time remains
+        if cfg.simplify:
+            # OMPL's time-bounded simplify() overran its budget 4x here, and a time budget would
+            # make paths depend on machine load: two step-bounded passes instead
             simplifier = ss.getPathSimplifier()
             simplifier.reduceVertices(p)
-            if time.perf_counter() - t0 < cfg.simplify_time:
-                simplifier.ropeShortcutPath(p)
+            simplifier.ropeShortcutPath(p)
         way = np.array([full([p.getState(k)[i] for i in range(n)]) for k in range(p.getStateCount())])
         stats["simplify"] += time.perf_counter() - t0
         t0 = time.perf_counter()

@@ -216,6 +216,10 @@ def build_tiago(base: Pose, use_never_pairs: bool = True) -> RobotModel:
     model, cmodel = _lock(model, cmodel, {"root_joint", "torso_lift_joint", *TIAGO_ARM}, q_ref)
     convexify(cmodel)
     cmodel = merge_hulls(cmodel, _tiago_finger)
+    # the URDF's hand_safety_box is a 0.2 x 0.115 x 0.18 m safety volume around the whole hand,
+    # not a link shape: kept, it makes every grasp approach a collision (the hand's own links,
+    # palm and fingers, are checked instead)
+    cmodel.removeGeometryObject("hand_safety_box_0")
     reroot(model, cmodel, base)
     grasp = model.getFrameId("hand_grasping_frame")
     gframe = model.frames[grasp]

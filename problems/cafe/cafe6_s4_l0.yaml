@@ -1,0 +1,275 @@
+schema: lamp_pddl.task/1
+name: cafe6_s4_l0
+domain: cafe
+description: 'move 6 cans between counter, table1, table2, table4: each onto another
+  surface'
+scene:
+  schema: lamp_pddl.scene/1
+  name: cafe
+  types:
+  - table
+  - counter
+  - can
+  robot:
+    model: tiago
+    base_pose:
+      position:
+      - 0.0
+      - 0.0
+      - 0.0
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  fixed:
+  - name: counter
+    type: counter
+    shape:
+      kind: box
+      size:
+      - 1.5
+      - 0.6
+      - 1.15
+    pose:
+      position:
+      - 2.2
+      - -1.5
+      - 0.575
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  - name: table1
+    type: table
+    shape:
+      kind: box
+      size:
+      - 0.9
+      - 0.9
+      - 0.63
+    pose:
+      position:
+      - -2.2
+      - 1.35
+      - 0.315
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  - name: table2
+    type: table
+    shape:
+      kind: box
+      size:
+      - 0.9
+      - 0.9
+      - 0.63
+    pose:
+      position:
+      - 0.0
+      - 1.35
+      - 0.315
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  - name: table3
+    type: table
+    shape:
+      kind: box
+      size:
+      - 0.9
+      - 0.9
+      - 0.63
+    pose:
+      position:
+      - 2.2
+      - 1.35
+      - 0.315
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  - name: table4
+    type: table
+    shape:
+      kind: box
+      size:
+      - 0.9
+      - 0.9
+      - 0.63
+    pose:
+      position:
+      - -2.2
+      - -1.35
+      - 0.315
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  - name: table5
+    type: table
+    shape:
+      kind: box
+      size:
+      - 0.9
+      - 0.9
+      - 0.63
+    pose:
+      position:
+      - 0.0
+      - -1.35
+      - 0.315
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  movable:
+  - name: can1
+    type: can
+    shape:
+      kind: cylinder
+      radius: 0.045
+      height: 0.2
+    symmetry_axis: z
+    symmetry_order: 0
+  - name: can2
+    type: can
+    shape:
+      kind: cylinder
+      radius: 0.045
+      height: 0.2
+    symmetry_axis: z
+    symmetry_order: 0
+  - name: can3
+    type: can
+    shape:
+      kind: cylinder
+      radius: 0.045
+      height: 0.2
+    symmetry_axis: z
+    symmetry_order: 0
+  - name: can4
+    type: can
+    shape:
+      kind: cylinder
+      radius: 0.045
+      height: 0.2
+    symmetry_axis: z
+    symmetry_order: 0
+  - name: can5
+    type: can
+    shape:
+      kind: cylinder
+      radius: 0.045
+      height: 0.2
+    symmetry_axis: z
+    symmetry_order: 0
+  - name: can6
+    type: can
+    shape:
+      kind: cylinder
+      radius: 0.045
+      height: 0.2
+    symmetry_axis: z
+    symmetry_order: 0
+  frames: []
+initial:
+  poses:
+    can1:
+      position:
+      - 2.2103153305149212
+      - -1.281638688003227
+      - 1.25
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    can2:
+      position:
+      - -1.8841715223861042
+      - 1.459174197038377
+      - 0.73
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    can3:
+      position:
+      - -0.0915777305932864
+      - 1.6616141236376996
+      - 0.73
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    can4:
+      position:
+      - -2.1048644630880267
+      - -1.0421799118270667
+      - 0.73
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    can5:
+      position:
+      - 2.817927846300517
+      - -1.4871577472842528
+      - 1.25
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    can6:
+      position:
+      - -2.52489436426974
+      - 1.0299667060038482
+      - 0.73
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+  joints:
+  - -1.1
+  - 0.0
+  - 0.0
+  - 0.15
+  - 0.2
+  - -1.34
+  - -0.2
+  - 1.94
+  - -1.57
+  - 1.37
+  - 0.0
+  held:
+    gripper: null
+goal:
+  kind: regions
+  'on':
+  - object: can1
+    body: table4
+  - object: can2
+    body: table2
+  - object: can3
+    body: table4
+  - object: can4
+    body: counter
+  - object: can5
+    body: table1
+  - object: can6
+    body: table2
+  inside: []

@@ -1,0 +1,147 @@
+"""Jenga domain: structures, training tasks, test tasks and scripted demonstrations are sound."""
+import time
+
+import numpy as np
+import pytest
+
+from lamp_pddl.backend import IKConfig
+from lamp_pddl.dataset import Dataset
+from lamp_pddl.demos import DemoConfig, generate_dataset
+from lamp_pddl.domains import get_domain
+from lamp_pddl.domains.jenga import PIECES, TABLE_H, TABLE_SIZE, TABLE_X, palm_grasp, structures as st
+from lamp_pddl.geometry import Pose
+from lamp_pddl.registry import create_backend
+from lamp_pddl.scene import WorldState
+from lamp_pddl.support import check_support
+from lamp_pddl.task import Task, goal_satisfied
+from lamp_pddl.validate import validate_trajectory
+
+DOMAIN = get_domain("jenga")
+
+
+@pytest.fixture(scope="module")
+def backend():
+    return create_backend("pinocchio")
+
+
+def goal_state(task: Task) -> WorldState:
+    slots = [p for _, p in task.goal.world_slots()]
+    names = task.scene.movable_names()
+    assert len(slots) == len(names)
+    return WorldState(dict(zip(names, slots)), task.initial.joints, {"gripper": None})
+
+
+def assert_sound(backend, task: Task, state: WorldState) -> None:
+    backend.load(task.scene)
+    assert not backend.in_collision(state), backend.colliding_pairs(state)
+    fixed = [(f.spec, f.pose) for f in task.scene.fixed]
+    for name, pose in state.poses.items():
+        rest = fixed + [(task.scene.body(n), p) for n, p in state.poses.items() if n != name]
+        verdict = check_support(task.scene.body(name), pose, rest)
+        assert verdict.supported, f"{task.name}: {verdict.reason}"
+
+
+def on_table(task: Task, state: WorldState) -> bool:
+    spec = task.scene.movable[0]
+    pts = np.concatenate([p.transform_points(spec.shape.surface_points(0.05)) for p in state.poses.values()])
+    return (np.all(np.abs(pts[:, 0] - TABLE_X) <= TABLE_SIZE[0] / 2 + 1e-9)
+            and np.all(np.abs(pts[:, 1]) <= TABLE_SIZE[1] / 2 + 1e-9) and np.all(pts[:, 2] >= TABLE_H - 1e-6))
+
+
+def test_registered_with_robots():
+    assert DOMAIN.name == "jenga" and DOMAIN.training_robot == DOMAIN.test_robot == "tiago"
+    assert DOMAIN.training_scene() == DOMAIN.training_scene()
+
+
+def test_structures_compose_from_primitives():
+    tower = st.jenga_tower(Pose(), 4)
+    assert len(tower) == 12
+    for k in range(4):  # layers of three, crosswise, one block height apart
+        layer = tower[3 * k:3 * k + 3]
+        assert all(np.isclose(p.position[2], st.BH / 2 + k * st.BH) for p in layer)
+        assert np.isclose(abs(layer[0].rotation()[0, 0]), 1.0 if k % 2 == 0 else 0.0, atol=1e-9)
+    arch = st.arch(Pose())
+    assert np.isclose(arch[2].position[2] - st.BH / 2, arch[0].position[2] + st.BL / 2)
+    assert len(st.stacked_arches(Pose(), 3)) == 9 and len(st.wall(Pose(), 3)) == 6
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_training_tasks_share_the_scene_and_are_sound(seed, backend):
+    task = DOMAIN.training_task(np.random.default_rng([0, seed]))
+    assert task.scene == DOMAIN.training_scene() and task.scene.robot.model == "tiago"
+    assert_sound(backend, task, task.initial)
+    assert on_table(task, task.initial) and not goal_satisfied(task, task.initial)[0]
+    slot = [s for _, s in task.goal.world_slots() if not any(p.is_close(s, 1e-9, 1e-9)
+                                                             for p in task.initial.poses.values())]
+    assert len(slot) == 1
+    filled = {n for n, p in task.initial.poses.items()
+              if any(p.is_close(s, 1e-9, 1e-9) for _, s in task.goal.world_slots())}
+    done = task.initial.with_pose(sorted(set(task.initial.poses) - filled)[0], slot[0])
+    assert_sound(backend, task, done)
+    assert on_table(task, done) and goal_satisfied(task, done)[0]
+
+
+def test_training_draws_every_piece():
+    kinds = {DOMAIN.training_task(np.random.default_rng([0, i])).description.split(":")[0] for i in range(200)}
+    assert kinds == set(PIECES)
+
+
+def test_test_tasks(backend, tmp_path):
+    tasks = DOMAIN.test_tasks()
+    assert len(tasks) >= 12
+    sizes = {name: len(build().scene.movable) for name, build in tasks.items()}
+    assert max(sizes.values()) == 24 and min(sizes.values()) == 3
+    assert {"jenga_tower_24", "stonehenge_18", "arch_3", "wall_6"} <= set(tasks)
+    for name, build in tasks.items():
+        task = build()
+        assert task.name == name and task.scene.robot.model == "tiago" and task.domain == "jenga"
+        assert_sound(backend, task, task.initial)
+        assert_sound(backend, task, goal_state(task))
+        assert on_table(task, task.initial) and on_table(task, goal_state(task))
+        assert goal_satisfied(task, goal_state(task))[0] and not goal_satisfied(task, task.initial)[0]
+        # Tiago starts at the origin, away from the table: it has to drive to reach anything
+        base = np.array(task.initial.joints[:2])
+        assert min(np.linalg.norm(np.array(p.position[:2]) - base) for p in task.initial.poses.values()) > 0.8
+        assert Task.load(task.save(tmp_path / f"{name}.yaml")) == task
+
+
+def test_tiago_can_reach_a_block(backend):
+    """A palm-down hold 1 cm over a block's top face, base parked beside the table: the hand's
+    geometry stays clear of the block (Tiago's URDF safety box around the hand would not)."""
+    task = DOMAIN.training_task(np.random.default_rng([0, 0]))
+    backend.load(task.scene)
+    name, block = next((n, p) for n, p in sorted(task.initial.poses.items()) if p.position[1] < 0)
+    q = np.array(task.initial.joints)
+    q[:3] = (block.position[0] - 0.7, block.position[1], 0.0)
+    backend.set_state(task.initial.with_joints(q))
+    tool = block @ palm_grasp(0.0, -np.arctan2(block.rotation()[1, 0], block.rotation()[0, 0]), 0.01)
+    backend.inverse_kinematics("gripper", tool, q_seed=q, config=IKConfig(active_joints=tuple(backend.arm_joints)))
+
+
+def _generate(root, n):
+    t0 = time.perf_counter()
+    summary = generate_dataset(DemoConfig("jenga", n, seed=0), root, quiet=True)
+    seconds = time.perf_counter() - t0
+    print(f"\njenga: {summary['demos']} demos in {seconds:.1f} s = {60 * summary['demos'] / seconds:.0f} demos/min "
+          f"(1 job), {summary['successful']} successful")
+    return summary
+
+
+def test_demos_pass_the_validator(tmp_path):
+    _generate(tmp_path / "ds", 6)
+    ds = Dataset.open(tmp_path / "ds")
+    backend = create_backend("pinocchio")
+    outcomes = []
+    for i, traj in ds:
+        task = Task.load(ds.task_path(i))
+        backend.load(task.scene)
+        result = validate_trajectory(backend, traj, task=task if traj.success else None)
+        assert result.valid, f"demo {i} ({task.description}): {result}"
+        outcomes.append(traj.success)
+    assert any(outcomes)
+
+
+@pytest.mark.slow
+def test_throughput_of_20_demos(tmp_path):
+    summary = _generate(tmp_path / "ds", 20)
+    assert summary["demos"] == 20
