@@ -1,8 +1,9 @@
 """Cafe: a mobile manipulator (Tiago) moves cans between five tables and a counter.
 
 Sizes follow the paper: cans r 0.045 m, h 0.2 m; tables 0.9 x 0.9 m with their tops at 0.63 m;
-a counter (1.5 x 0.6 m, top at 1.15 m). The room has two rows of surfaces with a 1.8 m aisle
-between them and 1.3 m gaps between neighbours, so Tiago can reach every side of every surface.
+a counter (1.5 x 0.6 m, top at 1.15 m). The room has two rows of three surfaces with a 1.8 m
+aisle between them and 1.0-1.3 m gaps between neighbours, so Tiago can reach every side of every
+surface (it stands in front of the edge nearest the can).
 Surfaces are solid blocks down to the floor (the base cannot drive under them).
 
 Training (Tiago): the one can of the training scene stands at a random spot on a random

@@ -72,10 +72,6 @@ def _scene(n: int) -> Scene:
     return Scene("jenga", ("table", "block"), (table,), block_specs(n), RobotSpec("tiago"))
 
 
-def _on_table(p: Pose) -> Pose:
-    return Pose((p.position[0], p.position[1], p.position[2] + TABLE_H), p.quaternion)
-
-
 # ---------------------------------------------------------------------------- training pieces
 def _pieces() -> dict[str, Callable[[np.random.Generator], tuple[list[Pose], Pose]]]:
     f = Pose()
@@ -291,7 +287,8 @@ def block_segments(demo: ScriptedDemo, obj: str, start: Pose, target: Pose, othe
     top = end_grasp(up, a, gap())
     tool = min((raised(v, PLACE_GAP) @ top for v in goals), key=lambda t: abs(_wrap(_tool_yaw(t) - h_place)))
     return (segments
-            + _manipulate(demo, pick_segments(demo, obj, stood @ top, CLEAR_Z, arm, ARM), park(stood @ top, REACH["down"], 1))
+            + _manipulate(demo, pick_segments(demo, obj, stood @ top, CLEAR_Z, arm, ARM),
+                          park(stood @ top, REACH["down"], 1))
             + _manipulate(demo, place_segments(demo, top, goals, CLEAR_Z, arm, RETREAT, ARM),
                           park(tool, REACH["down"], s_place)))
 
