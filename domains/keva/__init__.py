@@ -54,7 +54,8 @@ def plank_specs(n: int) -> tuple[ObjectSpec, ...]:
 
 
 def _scene(n: int, robot: str) -> Scene:
-    table = FixedObject(ObjectSpec("table", "table", Box((TABLE_SIZE, TABLE_SIZE, 0.05))), Pose((*TABLE_CENTRE, -0.025)))
+    table = FixedObject(ObjectSpec("table", "table", Box((TABLE_SIZE, TABLE_SIZE, 0.05))),
+                        Pose((*TABLE_CENTRE, -0.025)))
     return Scene("keva", ("table", "plank"), (table,), plank_specs(n), RobotSpec(robot))
 
 
@@ -132,15 +133,15 @@ class KevaDomain:
 
     # ------------------------------------------------------------------------ demonstrator
     def demonstrate(self, demo: ScriptedDemo, task: Task) -> list[Callable[[], None]]:
-        rng = demo.rng
-        goal = task.goal
-        poses = task.initial.poses
+        goal, poses = task.goal, task.initial.poses
         spec = task.scene.movable[0]
-        filled = lambda s: any(max(np.array(pose_error(spec, p, s)) / (0.005, 0.05)) <= 1 for p in poses.values())  # noqa: E731
-        slot = next(s for _, s in goal.world_slots() if not filled(s))
-        in_place = {n for n, p in poses.items() if any(max(np.array(pose_error(spec, p, s)) / (0.005, 0.05)) <= 1
-                                                        for _, s in goal.world_slots())}
-        obj = str(rng.choice(sorted(set(poses) - in_place)))
+
+        def at(p: Pose, s: Pose) -> bool:
+            return max(np.array(pose_error(spec, p, s)) / (0.005, 0.05)) <= 1
+
+        slot = next(s for _, s in goal.world_slots() if not any(at(p, s) for p in poses.values()))
+        free = sorted(n for n, p in poses.items() if not any(at(p, s) for _, s in goal.world_slots()))
+        obj = str(demo.rng.choice(free))
         outward = np.array(slot.position[:2]) - np.array(goal.anchor.position[:2])
         return plank_segments(demo, obj, poses[obj], slot, outward, CLEAR_Z, STAGING)
 
@@ -205,7 +206,8 @@ def plank_segments(demo: ScriptedDemo, obj: str, start: Pose, target: Pose, outw
     R = target.rotation()
     up_end, up_edge = abs(R[2, 0]) > 0.5, abs(R[2, 1]) > 0.5
     if not (up_end or up_edge):  # flat
-        grasp = face_grasp(float(rng.uniform(-0.01, 0.01)), float(rng.normal(0, 0.05) + np.pi * rng.integers(0, 2)), depth())
+        flip = float(rng.normal(0, 0.05) + np.pi * rng.integers(0, 2))  # fingers across the width, either way
+        grasp = face_grasp(float(rng.uniform(-0.01, 0.01)), flip, depth())
         return (pick_segments(demo, obj, start @ grasp, clear_z, active)
                 + place_segments(demo, grasp, variants(target, lambda r: _vertical(r, 2)), clear_z, active))
     face = face_grasp(UPRIGHT_OFFSET + float(rng.uniform(-0.005, 0.005)), _upright_theta(rng), depth())

@@ -68,7 +68,8 @@ def _unwrap(backend, q: np.ndarray, ref: np.ndarray) -> np.ndarray:
 
 
 def solve(demo, poses: Sequence[Pose], active: tuple[str, ...] | None = None,
-          tries: Sequence[tuple[str, int]] = (("current", 20), ("home", 20), ("current", 80))) -> tuple[np.ndarray, int]:
+          tries: Sequence[tuple[str, int]] = (("current", 20), ("home", 20), ("current", 80)),
+          ) -> tuple[np.ndarray, int]:
     """The IK solution nearest the current configuration among ``poses`` (equivalent targets),
     and the index of the pose it reaches. By default IK starts from the current configuration,
     then (if that fails) from the robot's home for the joints that may move, then with more

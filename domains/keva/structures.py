@@ -166,7 +166,7 @@ TEST_STRUCTURES: dict[str, tuple[Callable[[Pose], list[Pose]], str]] = {
     "single_pi_3": (lambda f: pi(f), "a pi: two planks on end and one across them"),
     "edge_pi_3": (lambda f: pi(f, "edge"), "a pi on edge: two planks on their long edge and one across"),
     "two_pi_6": (lambda f: pi(f @ frame(y=-0.05)) + pi(f @ frame(y=0.05)), "two pis side by side"),
-    "two_edge_pi_6": (lambda f: pi(f @ frame(-0.075, yaw=np.pi / 2), "edge") + pi(f @ frame(0.075, yaw=np.pi / 2), "edge"),
+    "two_edge_pi_6": (lambda f: [p for x in (-0.075, 0.075) for p in pi(f @ frame(x, yaw=np.pi / 2), "edge")],
                     "two pis on edge side by side"),
     "triple_pi_6": (lambda f: stacked_pi(f, 2), "two pis stacked"),
     "triple_pi_9": (lambda f: stacked_pi(f, 3), "three pis stacked"),
