@@ -182,3 +182,24 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
         if not ok:
             return fail(traj.n_steps - 1, "goal_missed", [], "; ".join(problems))
     return ValidationResult(True, None, "", (), "", traj.n_steps, counts)
+
+
+def validate_dataset(root, backend_name: str = "pinocchio") -> list[dict[str, Any]]:
+    """Validate every demo of a dataset: motion checks for all, goals for successful ones.
+
+    One row per demo (``demo``, ``success`` and :meth:`ValidationResult.to_dict`), in order.
+    """
+    from lamp_pddl.dataset import Dataset
+    from lamp_pddl.registry import BACKENDS
+    from lamp_pddl.task import Task
+
+    ds = Dataset.open(root)
+    backend = BACKENDS.get(backend_name)()
+    cfg = ValidationConfig.from_resolution(ds.manifest.resolution)
+    rows = []
+    for i, traj in ds:
+        task = Task.load(ds.task_path(i))
+        backend.load(task.scene)
+        result = validate_trajectory(backend, traj, cfg, task=task if traj.success else None)
+        rows.append({"demo": i, "success": traj.success, **result.to_dict()})
+    return rows

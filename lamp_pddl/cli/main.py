@@ -124,20 +124,9 @@ def _cmd_problem(args: argparse.Namespace) -> int:
 
 def _validate_dataset(args: argparse.Namespace) -> int:
     """Every demo passes the motion checks; successful ones also reach their task's goal."""
-    from lamp_pddl.dataset import Dataset
-    from lamp_pddl.task import Task
-    from lamp_pddl.validate import ValidationConfig, validate_trajectory
+    from lamp_pddl.validate import validate_dataset
 
-    ds = Dataset.open(args.dataset)
-    backend = BACKENDS.get(args.backend)()
-    backend.load(ds.manifest.scene)
-    cfg = ValidationConfig.from_resolution(ds.manifest.resolution)
-    rows = []
-    for i, traj in ds:
-        task = Task.load(ds.task_path(i))
-        backend.load(task.scene)
-        result = validate_trajectory(backend, traj, cfg, task=task if traj.success else None)
-        rows.append({"demo": i, "success": traj.success, **result.to_dict()})
+    rows = validate_dataset(args.dataset, args.backend)
     bad = [r for r in rows if not r["valid"]]
     if args.json:
         print(json.dumps({"demos": len(rows), "invalid": len(bad), "results": rows}, indent=2))

@@ -16,7 +16,7 @@ from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.support import check_support
 from lamp_pddl.task import RegionGoal, Task, goal_satisfied
-from lamp_pddl.validate import validate_trajectory
+from lamp_pddl.validate import validate_dataset, validate_trajectory
 
 DOMAIN = get_domain("cafe")
 GRASP = Grasp.for_cylinder(DOMAIN.training_scene().body("can1").shape, "side")
@@ -152,16 +152,11 @@ def dataset(tmp_path_factory):
 
 def test_every_demo_passes_the_validator(dataset):
     root, _, _ = dataset
-    ds = Dataset.open(root)
-    backend = create_backend("pinocchio")
-    n = 0
-    for i, traj in ds:
-        task = Task.load(ds.task_path(i))
-        assert task.scene == DOMAIN.training_scene()
-        backend.load(task.scene)
-        result = validate_trajectory(backend, traj, task=task if traj.success else None)
-        assert result.valid, f"demo {i}: {result}"
-        n += 1
+    rows = validate_dataset(root)
+    for r in rows:
+        assert Task.load(Dataset.open(root).task_path(r["demo"])).scene == DOMAIN.training_scene()
+        assert r["valid"], f"demo {r['demo']}: {r}"
+    n = len(rows)
     assert n == 10
 
 
