@@ -5,6 +5,12 @@ training task, how to demonstrate it, and how to build larger test tasks. The de
 knows grasps and targets (that knowledge never reaches the learner: a dataset stores only
 poses); it plans every motion with the backend, never teleports, and records every state.
 
+Goal locations are shown to the learner as :class:`~lamp_pddl.shapes.Marker` bodies of the
+one type :data:`GOAL_TYPE` (:func:`goal_marker`): invisible reference points whose (constant)
+poses every trajectory records, so a learner reading only trajectories can invent relations
+such as "plank at the structure's goal location" (the paper's Keva ``loc_plank_k``).
+Demonstrators never touch them.
+
 Unsuccessful demonstrations (about half of a dataset, as in the paper) come from
 :class:`FailurePlan`: the script is cut after a random number of segments, or its last
 motion is aborted part-way.
@@ -20,10 +26,21 @@ from lamp_pddl.backend import IKConfig, MotionConfig
 from lamp_pddl.errors import BackendError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.recorder import Recorder
+from lamp_pddl.scene import ObjectSpec
+from lamp_pddl.shapes import Marker
 from lamp_pddl.task import Task
 
 TOP_DOWN = (1.0, 0.0, 0.0, 0.0)
 """Tool z pointing straight down."""
+
+
+GOAL_TYPE = "loc"
+"""The type of every goal-location marker (add it to a scene's types)."""
+
+
+def goal_marker(name: str) -> ObjectSpec:
+    """A movable goal-location marker named ``name`` (its pose lives in the state)."""
+    return ObjectSpec(name, GOAL_TYPE, Marker())
 
 
 def top_down(yaw: float) -> tuple[float, float, float, float]:

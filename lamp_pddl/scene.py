@@ -32,9 +32,18 @@ from lamp_pddl.shapes import Shape, shape_from_dict
 SCENE_SCHEMA = "lamp_pddl.scene/1"
 PDDL_NAME = re.compile(r"^[a-z][a-z0-9_\-]*$")
 PDDL_RESERVED = frozenset({
-    "and", "or", "not", "imply", "exists", "forall", "when", "either", "object", "define",
-    "domain", "problem", "increase", "decrease", "assign", "at", "over", "start", "end", "all",
-    "number", "total-cost", "preference", "always", "sometime", "within",
+    # PDDL keywords (also those of PDDL 3 / PDDL+): unified-planning's PDDLWriter renames any name
+    # equal to one (a type `goal` would be written as `goal_`), so they are refused up front.
+    "action", "adl", "all", "always", "always-within", "and", "assign", "at", "at-most-once", "condition",
+    "conditional-effects", "constants", "constraints", "contingent", "continuous-effects", "decrease", "define",
+    "derived", "derived-predicates", "disjunctive-preconditions", "domain", "duration", "durative-action",
+    "durative-actions", "effect", "either", "end", "equality", "event", "existential-preconditions", "exists",
+    "fluents", "forall", "goal", "hold-after", "hold-during", "imply", "increase", "init", "is-violated",
+    "maximize", "metric", "minimize", "negative-preconditions", "not", "number", "object", "objects", "or",
+    "over", "parameters", "precondition", "predicates", "preference", "preferences", "problem", "process",
+    "quantified-preconditions", "requirements", "scale-down", "scale-up", "sometime", "sometime-after",
+    "sometime-before", "start", "strips", "time", "timed-initial-effects", "timed-initial-literals",
+    "total-cost", "total-time", "types", "typing", "universal-preconditions", "when", "within",
 })
 SYMMETRY_AXES = ("x", "y", "z")
 

@@ -3,6 +3,12 @@
 Boxes and cylinders are exact primitives; meshes are accepted for fixed scenery only (their
 static-support geometry is their axis-aligned bounding box, which is what a mesh table top
 needs). All sizes are full extents in metres.
+
+A :class:`Marker` is an invisible reference point (a goal location) carried as a movable body,
+so that its pose is recorded in every trajectory like any object's and a learner reading only
+trajectories can relate objects to it. It has no extent: no collision geometry, it needs no
+support and supports nothing, and it cannot be grasped (so it never moves). Code that picks,
+places or checks physical objects skips it with :func:`is_marker`.
 """
 from __future__ import annotations
 
@@ -194,8 +200,39 @@ class Tray:
         return {"kind": "tray", "size": list(self.size), "wall": self.wall}
 
 
-Shape = Union[Box, Cylinder, Mesh, Tray]
-SHAPE_KINDS = ("box", "cylinder", "mesh", "tray")
+@dataclass(frozen=True)
+class Marker:
+    """An invisible reference point (e.g. a goal location): a pose without a body.
+
+    The geometric queries answer as for a point that occupies nothing, so generic code
+    (support, bounds) treats it consistently: zero extents, no surface, contains no point.
+    """
+
+    @property
+    def half_extents(self) -> np.ndarray:
+        return np.zeros(3)
+
+    def surface_points(self, spacing: float = 0.01) -> np.ndarray:
+        return np.zeros((0, 3))
+
+    def contains(self, pts: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        return np.zeros(np.shape(pts)[:-1], dtype=bool)
+
+    @property
+    def bounding_radius(self) -> float:
+        return 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "marker"}
+
+
+Shape = Union[Box, Cylinder, Mesh, Tray, Marker]
+SHAPE_KINDS = ("box", "cylinder", "mesh", "tray", "marker")
+
+
+def is_marker(body: Any) -> bool:
+    """Is ``body`` (a shape, or anything with a ``shape``, e.g. an ObjectSpec) a Marker?"""
+    return isinstance(getattr(body, "shape", body), Marker)
 
 
 def shape_from_dict(data: Any, field: str = "shape") -> Shape:
@@ -211,6 +248,11 @@ def shape_from_dict(data: Any, field: str = "shape") -> Shape:
             return Cylinder(_require(data, "radius"), _require(data, "height"))
         if kind == "tray":
             return Tray(_require(data, "size"), _require(data, "wall"))
+        if kind == "marker":
+            extra = sorted(set(data) - {"kind"})
+            if extra:
+                raise InputError(extra[0], "a marker has no parameters", f"remove {extra} (write {{kind: marker}})")
+            return Marker()
         if kind == "mesh":
             return Mesh(_require(data, "path"), _require(data, "extents"), data.get("scale", (1.0, 1.0, 1.0)))
     except InputError as err:

@@ -12,6 +12,9 @@ with no simulator. An object is *statically supported* when
 
 Only the bottom layer of points (within ``flat_band`` of the lowest point) can be contacts:
 an object touching a wall with its side is not held up by it.
+
+A :class:`~lamp_pddl.shapes.Marker` (an invisible reference point) occupies nothing: it is
+always supported (it never falls, whatever is under it) and it supports nothing.
 """
 from __future__ import annotations
 
@@ -22,6 +25,7 @@ import numpy as np
 
 from lamp_pddl.geometry import Pose, quat_conjugate, quat_rotate
 from lamp_pddl.scene import ObjectSpec
+from lamp_pddl.shapes import is_marker
 
 
 @dataclass(frozen=True)
@@ -94,6 +98,8 @@ def check_support(
     config: SupportConfig = SupportConfig(),
 ) -> SupportResult:
     """Is ``spec`` at ``pose`` statically supported by the bodies in ``others``?"""
+    if is_marker(spec):
+        return SupportResult(True, f"{spec.name} is a marker: a reference point needs no support")
     local = spec.shape.surface_points(min(config.spacing, 0.5 * float(np.min(spec.shape.half_extents)) + 1e-9))
     world = pose.transform_points(local)
     zmin = float(world[:, 2].min())
@@ -103,8 +109,8 @@ def check_support(
     contact = np.zeros(len(bottom), dtype=bool)
     supporters: list[str] = []
     for other, opose in others:
-        if other.name == spec.name:
-            continue
+        if other.name == spec.name or is_marker(other):
+            continue  # a marker occupies nothing, so it holds nothing up
         if opose.position[2] - other.shape.bounding_radius > zmin + config.tolerance:
             continue  # entirely above the object's bottom
         qi = quat_conjugate(np.array(opose.quaternion))

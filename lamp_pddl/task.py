@@ -9,6 +9,10 @@
 
 Files are YAML with schema ``lamp_pddl.task/1`` (see ``docs/formats.md``). The goal is
 checked geometrically by :func:`goal_satisfied`, independently of any learned model.
+
+Markers (:class:`~lamp_pddl.shapes.Marker`, e.g. goal locations) are movable bodies of the
+scene with a pose in every state, but never goal objects: a goal may not name one, and
+structure slots are filled by physical objects only (a marker sitting on a slot fills nothing).
 """
 from __future__ import annotations
 
@@ -23,7 +27,7 @@ from lamp_pddl.errors import InputError
 from lamp_pddl.files import read_mapping, write_atomic
 from lamp_pddl.geometry import Pose, quat_angle, quat_from_axis_angle, quat_multiply, quat_rotate
 from lamp_pddl.scene import ObjectSpec, Scene, WorldState, parse_pose, pose_to_dict
-from lamp_pddl.shapes import Box, Cylinder
+from lamp_pddl.shapes import Box, Cylinder, is_marker
 from lamp_pddl.support import SupportConfig, check_support
 
 TASK_SCHEMA = "lamp_pddl.task/1"
@@ -77,20 +81,33 @@ class Task:
 
     def __post_init__(self):
         self.initial.validate_for(self.scene)
-        names = set(self.scene.movable_names())
+        markers = {m.name for m in self.scene.movable if is_marker(m)} | {f.name for f in self.scene.fixed
+                                                                           if is_marker(f.spec)}
+        names = set(self.scene.movable_names()) | markers  # markers are reported below, not as missing
         bodies = set(self.scene.body_names())
+        held = sorted(o for o in self.initial.held.values() if o in markers)
+        if held:
+            raise InputError("initial.held", f"{held[0]!r} is a marker and cannot be held", "hold an object or null")
         goal = self.goal
         missing: list[str] = []
+        named: list[str] = []
         if isinstance(goal, RegionGoal):
+            named = [o for o, _ in goal.on] + [o for o, *_ in goal.inside] + [s for _, s in goal.on]
             missing = [o for o, _ in goal.on if o not in names] + [o for o, *_ in goal.inside if o not in names]
             missing += [s for _, s in goal.on if s not in bodies]
         elif isinstance(goal, PoseGoal):
-            missing = [o for o, _ in goal.targets if o not in names]
+            named = [o for o, _ in goal.targets]
+            missing = [o for o in named if o not in names]
         elif isinstance(goal, StructureGoal):
-            types = {m.type for m in self.scene.movable}
+            types = {m.type for m in physical_objects(self.scene)}
             missing = [t for t, _ in goal.slots if t not in types]
         if missing:
-            raise InputError("goal", f"names not in the scene: {sorted(set(missing))}", "use the scene's objects and types")
+            raise InputError("goal", f"names not in the scene: {sorted(set(missing))}",
+                             "use the scene's objects and types (structure slots need a type of physical objects)")
+        used = sorted(set(named) & markers)
+        if used:
+            raise InputError("goal", f"{used} are markers: reference points are not goal objects and support nothing",
+                             "name physical objects and bodies in the goal")
 
     # ------------------------------------------------------------------ I/O
     def to_dict(self) -> dict[str, Any]:
@@ -182,6 +199,11 @@ def _task_from_dict(d: Any) -> Task:
 
 
 # ---------------------------------------------------------------------- goal checking
+def physical_objects(scene: Scene) -> list[ObjectSpec]:
+    """The scene's movable objects that are not markers: what can be picked, placed and checked."""
+    return [m for m in scene.movable if not is_marker(m)]
+
+
 def _symmetries(spec: ObjectSpec) -> list[np.ndarray]:
     """Rotations (quaternions, local frame) under which the shape looks the same."""
     ident = np.array([0.0, 0.0, 0.0, 1.0])
@@ -235,7 +257,7 @@ def goal_satisfied(task: Task, state: WorldState, support: SupportConfig = Suppo
     elif isinstance(goal, StructureGoal):
         for typ in sorted({t for t, _ in goal.slots}):
             slots = [p for t, p in goal.world_slots() if t == typ]
-            objs = [m for m in scene.movable if m.type == typ]
+            objs = [m for m in physical_objects(scene) if m.type == typ]
             ok = np.array([[all(e <= tol for e, tol in zip(pose_error(m, state.poses[m.name], s),
                                                             (goal.tolerance.position, goal.tolerance.angle)))
                             for m in objs] for s in slots]).reshape(len(slots), len(objs))

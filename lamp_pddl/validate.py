@@ -4,16 +4,18 @@ It trusts nothing the producer of the trajectory says: every step is re-derived 
 recorded joints with the backend's kinematics and collision checker, and from the recorded
 object poses with :mod:`lamp_pddl.support`. Checks, in order, at each step ``t``:
 
-1. ``kinematics``: recorded link frames agree with forward kinematics of the recorded joints;
-2. ``teleport``: no joint moves more than the resolution (``max_joint_step`` rad for revolute,
+1. ``marker_held``: no gripper holds a marker (an invisible reference point has nothing to
+   grasp; with ``unheld_moved`` this keeps every marker where it started);
+2. ``kinematics``: recorded link frames agree with forward kinematics of the recorded joints;
+3. ``teleport``: no joint moves more than the resolution (``max_joint_step`` rad for revolute,
    ``max_linear_step`` m for linear coordinates) and the gripper travels at most
    ``max_gripper_step`` m since ``t - 1``;
-3. ``unheld_moved``: an object held by no gripper at ``t - 1`` and ``t`` does not move;
-4. ``held_not_rigid``: an object held at ``t - 1`` and ``t`` keeps its pose in the gripper frame;
-5. ``grasp_moved``: an object does not jump when it is grasped;
-6. ``floating_release``: a released object is statically supported where it is let go;
-7. ``collision``: the state is collision-free (resting contacts and the holding gripper's
-   contact excepted, as defined by the backend).
+4. ``unheld_moved``: an object (or marker) held by no gripper at ``t - 1`` and ``t`` does not move;
+5. ``held_not_rigid``: an object held at ``t - 1`` and ``t`` keeps its pose in the gripper frame;
+6. ``grasp_moved``: an object does not jump when it is grasped;
+7. ``floating_release``: a released object is statically supported where it is let go;
+8. ``collision``: the state is collision-free (resting contacts and the holding gripper's
+   contact excepted, as defined by the backend). Markers have no geometry and never collide.
 
 The first violation is reported with the step, the bodies involved and why.
 """
@@ -26,6 +28,7 @@ import numpy as np
 
 from lamp_pddl.dataset import Trajectory
 from lamp_pddl.geometry import quat_angle, quat_conjugate, quat_multiply, quat_rotate
+from lamp_pddl.shapes import is_marker
 from lamp_pddl.support import SupportConfig, check_support
 
 LINEAR = "linear"
@@ -91,6 +94,7 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
     limits = limits + config.step_slack
     fixed = [(f.spec, f.pose) for f in scene.fixed]
     specs = {m.name: m for m in scene.movable}
+    markers = {b for b, name in enumerate(traj.bodies) if name in specs and is_marker(specs[name])}
     P, Q = traj.poses[..., :3], traj.poses[..., 3:]
     grip_index = {g: i for i, g in enumerate(traj.grippers)}
     link_index = {n: i for i, n in enumerate(traj.links)}
@@ -109,6 +113,10 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
         if np.max(np.abs(np.array(task.initial.joints) - traj.joints[0]), initial=0.0) > 1e-6:
             return fail(0, "initial_mismatch", ["robot"], "the robot does not start at the task's initial joints")
     for t in range(traj.n_steps):
+        held_markers = sorted(traj.bodies[int(k)] for k in traj.held[t] if int(k) in markers)
+        if held_markers:
+            return fail(t, "marker_held", held_markers, f"{held_markers[0]} is a marker (an invisible reference "
+                        "point): no gripper can hold it")
         q = traj.joints[t]
         fk = backend.forward_kinematics(q)
         for name, pose in fk.items():

@@ -36,7 +36,7 @@ def scene_dict() -> dict:
             {"name": "plank_2", "type": "plank", "shape": {"kind": "box", "size": [0.117, 0.023, 0.0078]},
              "symmetry_axis": "x", "symmetry_order": 2},
         ],
-        "frames": [{"name": "goal", "pose": {"position": [0.3, 0.2, 0.0]}}],
+        "frames": [{"name": "goal1", "pose": {"position": [0.3, 0.2, 0.0]}}],
     }
 
 
@@ -62,7 +62,7 @@ def test_scene_from_dict_builds_everything():
     assert s.body("plank_2").symmetry_axis == "x" and s.body("plank_2").symmetry_order == 2
     assert s.fixed_pose("table") == Pose((0, 0, -0.025))
     assert s.fixed_pose("counter").is_close(Pose.from_xyz_rpy(1.0, 0.0, 0.45, yaw=0.5), 1e-12, 1e-9)
-    assert s.frame("goal") == Pose((0.3, 0.2, 0.0))
+    assert s.frame("goal1") == Pose((0.3, 0.2, 0.0))
     assert s.robot == RobotSpec("panda", Pose((-0.5, 0, 0)))
     for getter, name in ((s.body, "nope"), (s.fixed_pose, "can-1"), (s.frame, "table")):
         with pytest.raises(InputError):
@@ -390,3 +390,12 @@ def test_world_state_copies_its_inputs():
     held["left"] = "can-1"
     assert s.poses["can-1"] == Pose()
     assert s.held == {"left": None}
+
+
+def test_pddl_keywords_are_refused_as_names_because_writers_would_rename_them():
+    from lamp_pddl.errors import PddlNameError
+    from lamp_pddl.scene import check_pddl_name
+    for word in ("goal", "init", "objects", "types", "domain"):
+        with pytest.raises(PddlNameError):
+            check_pddl_name(word, "type")
+    assert check_pddl_name("loc", "type") == "loc"

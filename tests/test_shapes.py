@@ -8,7 +8,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from lamp_pddl.errors import InputError, NonFiniteError
-from lamp_pddl.shapes import SHAPE_KINDS, Box, Cylinder, Mesh, shape_from_dict
+from lamp_pddl.shapes import SHAPE_KINDS, Box, Cylinder, Marker, Mesh, is_marker, shape_from_dict
 
 
 def nearest_gap(pts: np.ndarray, samples: np.ndarray) -> float:
@@ -209,6 +209,7 @@ def test_cylinder_rejects_bad_values(radius, height, field, exc):
     ({"kind": "mesh", "path": "t.stl"}, "movable[0].shape.extents", InputError),
     ({"kind": "mesh", "path": "t.stl", "extents": [1, 1, 1], "scale": [1, 0, 1]}, "movable[0].shape.scale",
      InputError),
+    ({"kind": "marker", "size": [0.1, 0.1, 0.1]}, "movable[0].shape.size", InputError),
     ({"kind": "sphere", "radius": 0.1}, "movable[0].shape.kind", InputError),
     ({"size": [0.1, 0.1, 0.1]}, "movable[0].shape.kind", InputError),
     ([0.1, 0.1, 0.1], "movable[0].shape", InputError),
@@ -245,3 +246,30 @@ def test_tray_is_open_on_top_and_round_trips():
     assert tray.contains(inside).tolist() == [False, True, True, False]
     with pytest.raises(InputError, match="wall"):
         Tray((0.1, 0.1, 0.1), 0.06)
+
+
+# ----------------------------------------------------------------------------- Marker
+def test_marker_is_a_point_that_occupies_nothing():
+    m = Marker()
+    assert_allclose(m.half_extents, np.zeros(3))
+    assert m.bounding_radius == 0.0
+    assert m.surface_points().shape == (0, 3) and m.surface_points(0.001).shape == (0, 3)
+    assert m.contains(np.zeros((4, 3)), margin=1.0).tolist() == [False] * 4
+    assert m.contains(np.zeros((2, 5, 3))).shape == (2, 5)
+    assert m.to_dict() == {"kind": "marker"} and shape_from_dict({"kind": "marker"}) == m
+    assert "marker" in SHAPE_KINDS
+    assert is_marker(m) and not is_marker(Box((1, 1, 1)))
+
+
+def test_marker_round_trips_through_scene_yaml(tmp_path):
+    from lamp_pddl import FixedObject, ObjectSpec, Pose, RobotSpec, Scene
+    from lamp_pddl.files import load_scene, save_scene
+
+    table = FixedObject(ObjectSpec("table", "table", Box((0.9, 0.9, 0.05))), Pose((0.5, 0.0, -0.025)))
+    goal = ObjectSpec("goal1", "loc", Marker())
+    scene = Scene("s", ("table", "can", "loc"), (table,), (ObjectSpec("can1", "can", Cylinder(0.03, 0.1)), goal),
+                  RobotSpec("panda"))
+    path = save_scene(scene, tmp_path / "scene.yaml")
+    assert "kind: marker" in path.read_text()
+    back = load_scene(path)
+    assert back == scene and is_marker(back.body("goal1")) and back.movable_names() == ["can1", "goal1"]

@@ -10,7 +10,7 @@ from numpy.testing import assert_allclose
 
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import ObjectSpec
-from lamp_pddl.shapes import Box, Cylinder
+from lamp_pddl.shapes import Box, Cylinder, Marker
 from lamp_pddl.support import SupportConfig, SupportResult, _hull, _inside_margin, check_support
 
 KEVA = (0.117, 0.023, 0.0078)  # Keva plank: long x, wide y, thin z
@@ -293,3 +293,25 @@ def test_can_inside_a_tray_rests_on_its_floor():
     on_floor = Pose((0.5 + 0.0375, 0.0375, 0.01 + 0.075))
     assert check_support(can, on_floor, [(tray, tray_pose)]).supporters == ("box1",)
     assert not check_support(can, Pose((0.5, 0.0, 0.2)), [(tray, tray_pose)]).supported
+
+
+# ----------------------------------------------------------------------------- markers
+MARKER = ObjectSpec("goal1", "loc", Marker())
+
+
+def test_a_marker_is_always_supported():
+    for pose in (Pose((0.0, 0.0, 0.5)), Pose((3.0, 3.0, -1.0)), Pose((0.0, 0.0, 0.0))):
+        r = check_support(MARKER, pose, on_table())
+        assert r.supported and r.supporters == () and "marker" in r.reason
+    assert check_support(MARKER, Pose(), []).supported
+
+
+def test_a_marker_supports_nothing():
+    # a block in mid-air with a marker right under its bottom (and one at its centre) still falls
+    pose = Pose((0.0, 0.0, 0.2))
+    others = on_table() + [(MARKER, Pose((0.0, 0.0, 0.15))), (ObjectSpec("goal2", "loc", Marker()), pose)]
+    r = check_support(BLOCK, pose, others)
+    assert not r.supported and "fall" in r.reason
+    # ... and one resting on the table names only the table
+    r = check_support(BLOCK, Pose((0.0, 0.0, 0.05)), others + [(MARKER, Pose((0.0, 0.0, 0.0)))])
+    assert r.supported and r.supporters == ("table",)

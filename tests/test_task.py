@@ -4,7 +4,9 @@ import pytest
 
 from lamp_pddl import Box, Cylinder, FixedObject, ObjectSpec, Pose, RobotSpec, Scene, WorldState
 from lamp_pddl.errors import InputError
-from lamp_pddl.task import GoalTolerance, PoseGoal, RegionGoal, StructureGoal, Task, goal_satisfied, pose_error
+from lamp_pddl.shapes import Marker
+from lamp_pddl.task import (GoalTolerance, PoseGoal, RegionGoal, StructureGoal, Task, goal_satisfied, physical_objects,
+                            pose_error)
 
 PLANK = Box((0.117, 0.023, 0.0078))
 
@@ -76,3 +78,42 @@ def test_bad_task_inputs():
     with pytest.raises(InputError) as info:
         Task.from_dict(data)
     assert info.value.field == "initial.poses.can1.position"
+
+
+# ---------------------------------------------------------------------- markers
+def _marked_scene():
+    s = _scene()
+    return Scene("t", s.types + ("loc",), s.fixed, s.movable + (ObjectSpec("goal1", "loc", Marker()),), s.robot)
+
+
+def _marked_state(**poses):
+    base = dict(_state().poses, goal1=Pose((0.5, 0.0, 0.0039)))
+    base.update(poses)
+    return WorldState(base, (0.0,) * 7, {"gripper": None})
+
+
+def test_markers_are_not_goal_objects():
+    scene = _marked_scene()
+    for goal in (PoseGoal((("goal1", Pose()),)), RegionGoal(on=(("goal1", "table"),)),
+                 RegionGoal(on=(("can1", "goal1"),)), RegionGoal(inside=(("goal1", Pose(), (1.0, 1.0, 1.0)),))):
+        with pytest.raises(InputError, match="markers") as info:
+            Task("m", "d", scene, _marked_state(), goal)
+        assert info.value.field == "goal"
+    with pytest.raises(InputError, match="names not in the scene"):  # slots are filled by physical objects only
+        Task("m", "d", scene, _marked_state(), StructureGoal(Pose(), (("loc", Pose()),)))
+    with pytest.raises(InputError, match="marker"):
+        Task("m", "d", scene, _marked_state().with_held("gripper", "goal1"), None)
+    assert [m.name for m in physical_objects(scene)] == ["plank0", "plank1", "plank2", "can1"]
+
+
+def test_a_marker_on_a_slot_does_not_fill_it(tmp_path):
+    slot = Pose((0.0, 0.0, 0.0039))
+    goal = StructureGoal(Pose((0.5, 0.0, 0.0)), (("plank", slot),))
+    task = Task("s", "keva", _marked_scene(), _marked_state(), goal)
+    assert Task.load(task.save(tmp_path / "m.yaml")) == task
+    assert not goal_satisfied(task, _marked_state())[0]  # the marker sits on the slot; no plank does
+    assert goal_satisfied(task, _marked_state(plank1=Pose((0.5, 0.0, 0.0039)))) == (True, [])
+    # a region goal's support check ignores markers: a can over a marker in mid-air is not on the table
+    region = Task("r", "cafe", _marked_scene(), _marked_state(), RegionGoal(on=(("can1", "table"),)))
+    ok, why = goal_satisfied(region, _marked_state(can1=Pose((0.5, 0.0, 0.2)), goal1=Pose((0.5, 0.0, 0.12))))
+    assert not ok and "can1" in why[0]

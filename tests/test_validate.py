@@ -149,3 +149,44 @@ def test_cli_validate_exit_codes(demo, tmp_path, capsys):
     (tmp_path / "cut.npz").write_bytes(tr.to_npz_bytes()[:200])
     assert main(["validate", str(tmp_path / "task.yaml"), str(tmp_path / "cut.npz")]) == 2
     assert "truncated or corrupt" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------- markers
+@pytest.fixture(scope="module")
+def marked(demo):
+    """The demo with a goal marker where can1 is put down (and where the gripper lets go of it)."""
+    from lamp_pddl.shapes import Marker
+
+    b, tr = demo
+    s = b.scene
+    scene = Scene("vm", s.types + ("loc",), s.fixed, s.movable + (ObjectSpec("goal1", "loc", Marker()),), s.robot)
+    mb = create_backend("pinocchio")
+    mb.load(scene)
+    spot = tr.poses[-1, list(tr.bodies).index("can1")]
+    assert tr.bodies == ("can1", "can2")  # goal1 sorts last: held indices stay valid
+    poses = np.concatenate([tr.poses, np.repeat(spot[None, None], tr.n_steps, axis=0)], axis=1)
+    return mb, _with(tr, bodies=tr.bodies + ("goal1",), poses=poses)
+
+
+def test_a_marker_never_collides_and_supports_nothing(marked):
+    mb, tr = marked
+    result = validate_trajectory(mb, tr)
+    assert result.valid, str(result)  # can1 comes to rest exactly on the marker
+    task = Task("m", "test", mb.scene, tr.state(0).with_held("gripper", None), RegionGoal(on=(("can1", "table"),)))
+    assert validate_trajectory(mb, tr, task=task).valid
+
+
+def test_a_marker_must_not_move_or_be_held(marked):
+    mb, tr = marked
+    poses = tr.poses.copy()
+    poses[6:, 2, 1] += 0.02
+    result = validate_trajectory(mb, _with(tr, poses=poses))
+    assert not result.valid and result.check == "unheld_moved" and result.bodies == ("goal1",) and result.step == 6
+    held = tr.held.copy()
+    held[4:8] = 2
+    result = validate_trajectory(mb, _with(tr, held=held))
+    assert not result.valid and result.check == "marker_held" and result.bodies == ("goal1",) and result.step == 4
+    task = Task("m", "test", mb.scene, tr.state(0).with_held("gripper", None).with_pose("goal1", Pose((0.1, 0, 0))),
+                None)
+    result = validate_trajectory(mb, tr, task=task)
+    assert not result.valid and result.check == "initial_mismatch" and result.bodies == ("goal1",)

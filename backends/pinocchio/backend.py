@@ -135,6 +135,9 @@ class PinocchioBackend:
             if g not in robot.grippers:
                 raise InputError(f"held.{g}", f"robot {robot.name} has no gripper {g!r}",
                                  f"use one of {sorted(robot.grippers)}")
+            if obj in world.markers:
+                raise InputError(f"held.{g}", f"{obj!r} is a marker (an invisible reference point) and cannot be held",
+                                 "hold a physical movable object or None")
         keep = {(gripper, world.owner[g_idx]) for g_idx, gripper in world.held.items()}
         keep &= {(g, o) for g, o in state.held.items() if o is not None}
         for g_idx, gripper in list(world.held.items()):
@@ -237,6 +240,9 @@ class PinocchioBackend:
             raise GraspError(f"robot {robot.name} has no gripper {gripper!r}")
         if obj not in self._poses:
             raise GraspError(f"{obj!r} is not a movable object")
+        if obj in world.markers:
+            raise GraspError(f"{obj} is a marker (an invisible reference point, e.g. a goal location): "
+                             "it has nothing to grasp and never moves")
         if self._held.get(gripper) is not None:
             raise GraspError(f"{gripper} already holds {self._held[gripper]}")
         if obj in self._held.values():

@@ -11,6 +11,11 @@ Pairs checked (each with its own coal request):
 * a held object is re-parented to the hand joint; it collides with the scene and the arm but
   not with the hand and fingers holding it.
 
+Markers (:class:`~lamp_pddl.shapes.Marker`, invisible reference points) get no geometry
+object at all: nothing can collide with them, and they are not in :attr:`CollisionWorld.index`
+(so ``kind``/``owner``, which are per geometry object, never mention them). Their poses live
+only in the backend's state; they cannot be attached to a gripper.
+
 Two activity masks exist: ``full`` (every pair: validating a whole state) and ``moving`` (only
 pairs with a moving body: what motion planning must re-check, since resting objects cannot
 start colliding with each other while the robot moves).
@@ -24,9 +29,10 @@ import coal
 import numpy as np
 import pinocchio as pin
 
+from lamp_pddl.errors import GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import Scene
-from lamp_pddl.shapes import Box, Cylinder, Mesh, Shape, Tray
+from lamp_pddl.shapes import Box, Cylinder, Mesh, Shape, Tray, is_marker
 
 from lamp_pddl.backends.pinocchio.robots import RobotModel
 
@@ -72,7 +78,11 @@ class CollisionWorld:
             self.kind.append(ROBOT)
             self.owner.append(g.name.rsplit("_", 1)[0])
         self.index: dict[str, int] = {}
+        self.markers: frozenset[str] = frozenset(
+            [f.name for f in scene.fixed if is_marker(f.spec)] + [m.name for m in scene.movable if is_marker(m)])
         for f in scene.fixed:
+            if f.name in self.markers:
+                continue
             parts = f.spec.shape.parts() if isinstance(f.spec.shape, Tray) else [((0.0, 0.0, 0.0), f.spec.shape)]
             for k, (offset, shape) in enumerate(parts):
                 placement = se3(f.pose @ Pose(offset))
@@ -82,6 +92,8 @@ class CollisionWorld:
                 self.kind.append(FIXED)
                 self.owner.append(f.name)
         for m in scene.movable:
+            if m.name in self.markers:
+                continue
             self.index[m.name] = gm.addGeometryObject(
                 pin.GeometryObject(m.name, 0, 0, pin.SE3.Identity(), coal_shape(m.shape)))
             self.kind.append(MOVABLE)
@@ -158,12 +170,16 @@ class CollisionWorld:
 
     # --------------------------------------------------------------------- objects
     def set_object_pose(self, name: str, pose: Pose) -> None:
+        if name in self.markers:
+            return  # no geometry to place
         g = self.index[name]
         if g not in self.held:
             self.gmodel.geometryObjects[g].placement = se3(pose)
 
     def attach(self, name: str, gripper: str, tcp_to_obj: Pose) -> None:
         """Hold ``name`` in ``gripper`` at ``tcp_to_obj``; re-holding only moves the grasp."""
+        if name in self.markers:
+            raise GraspError(f"{name} is a marker (an invisible reference point): there is nothing to grasp")
         g = self.index[name]
         frame = self.model.frames[self.robot.grippers[gripper]]
         geom = self.gmodel.geometryObjects[g]

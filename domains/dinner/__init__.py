@@ -15,6 +15,11 @@ side (see :mod:`lamp_pddl.domains.cafe.tiago`). Goal: that object at its target 
 
 Test tasks (Tiago): 1 to 8 objects (up to 4 bowls and 4 glasses) on side-table slots, each to a
 distinct place setting.
+
+Every object ``o`` has a goal-location marker ``goal_<o>`` (type ``goal``, see
+:func:`lamp_pddl.domains.base.goal_marker`): in training the moved object's marker sits at its
+target pose and the other object's at its start pose (its goal is to stay); in a test task
+each marker sits at its object's target. Markers never move and nothing collides with them.
 """
 from __future__ import annotations
 
@@ -27,7 +32,7 @@ from lamp_pddl.scene import FixedObject, ObjectSpec, RobotSpec, Scene, WorldStat
 from lamp_pddl.shapes import Box, Cylinder
 from lamp_pddl.task import PoseGoal, Task
 
-from lamp_pddl.domains.base import ScriptedDemo
+from lamp_pddl.domains.base import GOAL_TYPE, ScriptedDemo, goal_marker
 from lamp_pddl.domains.cafe.tiago import Grasp, pick_and_place, surface_top
 
 BOWL = Cylinder(0.085, 0.07)
@@ -55,10 +60,16 @@ def _tables() -> tuple[FixedObject, FixedObject]:
     return side, dining
 
 
+def marker_of(obj: str) -> str:
+    """The name of ``obj``'s goal-location marker."""
+    return f"goal_{obj}"
+
+
 def _scene(n_bowls: int, n_glasses: int) -> Scene:
     movable = [ObjectSpec(f"bowl{i}", "bowl", BOWL, "z") for i in range(1, n_bowls + 1)]
     movable += [ObjectSpec(f"glass{i}", "glass", GLASS, "z") for i in range(1, n_glasses + 1)]
-    return Scene("dinner", ("table", "bowl", "glass"), _tables(), tuple(movable), RobotSpec("tiago"))
+    movable += [goal_marker(marker_of(m.name)) for m in list(movable)]
+    return Scene("dinner", ("table", "bowl", "glass", GOAL_TYPE), _tables(), tuple(movable), RobotSpec("tiago"))
 
 
 def _on(table: FixedObject, xy, shape: Cylinder) -> Pose:
@@ -111,11 +122,12 @@ class DinnerDomain:
         poses = {"bowl1": _on(side, (xs[0], ys[0]), BOWL), "glass1": _on(side, (xs[1], ys[1]), GLASS)}
         lo, hi = START_REGION
         base = (*rng.uniform(lo, hi), float(rng.uniform(-np.pi, np.pi)))
-        init = WorldState(poses, (*base, *TIAGO_HOME), {"gripper": None})
         obj = str(rng.choice(["bowl1", "glass1"]))
         k = int(rng.integers(4))
         _, dining = _tables()
         target = _on(dining, settings()[_kind(obj)][k], BOWL if obj == "bowl1" else GLASS)
+        markers = {marker_of(o): (target if o == obj else p) for o, p in poses.items()}
+        init = WorldState({**poses, **markers}, (*base, *TIAGO_HOME), {"gripper": None})
         return Task("train", self.name, scene, init, PoseGoal(((obj, target),)),
                     f"put the {_kind(obj)} at place setting {k + 1}")
 
@@ -150,6 +162,7 @@ class DinnerDomain:
             for i in range(n):
                 poses[f"{kind}{i + 1}"] = _on(side, slots[kind][start[i]], shape)
                 goal.append((f"{kind}{i + 1}", _on(dining, targets[kind][where[i]], shape)))
+        poses.update({marker_of(o): p for o, p in goal})
         init = WorldState(poses, (*TEST_START, *TIAGO_HOME), {"gripper": None})
         return Task(f"dinner_b{n_bowls}g{n_glasses}_l{seed}", self.name, scene, init, PoseGoal(tuple(goal)),
                     f"set the dining table with {n_bowls} bowls and {n_glasses} glasses")

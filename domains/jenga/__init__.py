@@ -9,6 +9,11 @@ blocks; one is moved from the supply onto 0-2 blocks already standing at a rando
 (arch pieces, stacks, crossings, tower-layer and wall neighbours, bridges, pyramid steps, a
 block on end on a flat one). Test tasks: towers of crosswise layers, arches, walls, a
 stonehenge, ... of 3 to 24 blocks.
+
+Every scene also has one goal-location marker ``goal1`` (type ``goal``, see
+:func:`lamp_pddl.domains.base.goal_marker`) at the world pose of the structure's first slot
+(``anchor @ slots[0]``: in training the first pre-placed block, or the moved block's target
+when there is none). It never moves and nothing collides with it.
 """
 from __future__ import annotations
 
@@ -19,9 +24,9 @@ import numpy as np
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import FixedObject, ObjectSpec, RobotSpec, Scene, WorldState
 from lamp_pddl.shapes import Box
-from lamp_pddl.task import StructureGoal, Task, pose_error
+from lamp_pddl.task import StructureGoal, Task, physical_objects, pose_error
 
-from lamp_pddl.domains.base import ScriptedDemo
+from lamp_pddl.domains.base import GOAL_TYPE, ScriptedDemo, goal_marker
 from lamp_pddl.domains.jenga import structures as st
 from lamp_pddl.domains.jenga.structures import BH, BL, BW
 from lamp_pddl.domains.keva.motion import (PLACE_GAP, Segment, pick_segments, place_segments, raised, tool_frame,
@@ -67,9 +72,18 @@ def block_specs(n: int) -> tuple[ObjectSpec, ...]:
     return tuple(ObjectSpec(f"block{i}", "block", Box((BL, BW, BH))) for i in range(1, n + 1))
 
 
+GOAL_MARKER = "goal1"
+"""The marker at the structure's first slot."""
+
+
 def _scene(n: int) -> Scene:
     table = FixedObject(ObjectSpec("table", "table", Box((*TABLE_SIZE, TABLE_H))), Pose((TABLE_X, 0.0, TABLE_H / 2)))
-    return Scene("jenga", ("table", "block"), (table,), block_specs(n), RobotSpec("tiago"))
+    return Scene("jenga", ("table", "block", GOAL_TYPE), (table,), block_specs(n) + (goal_marker(GOAL_MARKER),),
+                 RobotSpec("tiago"))
+
+
+def block_names(scene: Scene) -> list[str]:
+    return [m.name for m in physical_objects(scene)]
 
 
 # ---------------------------------------------------------------------------- training pieces
@@ -124,8 +138,9 @@ class JengaDomain:
         pre, moved = PIECES[kind](rng)
         (x0, x1), (y0, y1) = TRAIN_ANCHOR_BOX
         anchor = frame(rng.uniform(x0, x1), rng.uniform(y0, y1), TABLE_H, rng.uniform(-np.pi, np.pi))
-        names = [str(n) for n in rng.permutation(scene.movable_names())]
+        names = [str(n) for n in rng.permutation(block_names(scene))]
         poses = {n: anchor @ p for n, p in zip(names, pre)}
+        poses[GOAL_MARKER] = anchor @ (pre + [moved])[0]
         spots = list(rng.permutation(len(TRAIN_SUPPLY)))
         for n in names[len(pre):]:
             xy = np.array(TRAIN_SUPPLY[spots.pop()]) + rng.uniform(-0.01, 0.01, 2)
@@ -136,8 +151,10 @@ class JengaDomain:
 
     def demonstrate(self, demo: ScriptedDemo, task: Task) -> list[Callable[[], None]]:
         rng = demo.rng
-        goal, poses = task.goal, task.initial.poses
-        spec = task.scene.movable[0]
+        goal = task.goal
+        blocks = physical_objects(task.scene)
+        spec = blocks[0]
+        poses = {m.name: task.initial.poses[m.name] for m in blocks}  # markers are not blocks to move
 
         def at(p: Pose, s: Pose) -> bool:
             return max(np.array(pose_error(spec, p, s)) / (0.005, 0.05)) <= 1
@@ -159,8 +176,9 @@ class JengaDomain:
         if len(slots) > len(grid):
             raise ValueError(f"{name} needs {len(slots)} blocks; the supply grid holds {len(grid)}")
         scene = _scene(len(slots))
-        poses = {m: _flat_at(xy, 0.0) for m, xy in zip(scene.movable_names(), grid)}
+        poses = {m: _flat_at(xy, 0.0) for m, xy in zip(block_names(scene), grid)}
         goal = StructureGoal(TEST_ANCHOR @ frame(z=TABLE_H), tuple(("block", p) for p in slots))
+        poses[GOAL_MARKER] = goal.anchor @ slots[0]
         return Task(name, self.name, scene, WorldState(poses, TIAGO_HOME, {"gripper": None}), goal,
                     f"build {what} ({len(slots)} blocks)")
 

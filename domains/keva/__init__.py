@@ -6,6 +6,12 @@ end or on their long edge with one across them), a flat stack, a crossed stack, 
 side-by-side pair, a corner or roof joint of a flat house, a plank bridging two others, or a
 plank on end on a flat one. Test tasks (Panda arm): pi towers, stacked pis, flat towers,
 three towers, a flat house, a stonehenge and more, of 3 to 30 planks, all from the supply grid.
+
+Every scene also has one goal-location marker ``goal1`` (type ``goal``, see
+:func:`lamp_pddl.domains.base.goal_marker`) at the world pose of the structure's first slot
+(``anchor @ slots[0]``: in training the first pre-placed plank, or the moved plank's target
+when there is none). It never moves; it shows a learner where the structure stands, and a
+planner where to anchor a test structure.
 """
 from __future__ import annotations
 
@@ -16,9 +22,9 @@ import numpy as np
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import FixedObject, ObjectSpec, RobotSpec, Scene, WorldState
 from lamp_pddl.shapes import Box
-from lamp_pddl.task import StructureGoal, Task, pose_error
+from lamp_pddl.task import StructureGoal, Task, physical_objects, pose_error
 
-from lamp_pddl.domains.base import ScriptedDemo
+from lamp_pddl.domains.base import GOAL_TYPE, ScriptedDemo, goal_marker
 from lamp_pddl.domains.keva import structures as st
 from lamp_pddl.domains.keva.motion import (PLACE_GAP, Segment, pick_segments, place_segments, raised, tool_frame,
                                            variants)
@@ -53,10 +59,19 @@ def plank_specs(n: int) -> tuple[ObjectSpec, ...]:
     return tuple(ObjectSpec(f"plank{i}", "plank", Box((L, W, T))) for i in range(1, n + 1))
 
 
+GOAL_MARKER = "goal1"
+"""The marker at the structure's first slot."""
+
+
 def _scene(n: int, robot: str) -> Scene:
     table = FixedObject(ObjectSpec("table", "table", Box((TABLE_SIZE, TABLE_SIZE, 0.05))),
                         Pose((*TABLE_CENTRE, -0.025)))
-    return Scene("keva", ("table", "plank"), (table,), plank_specs(n), RobotSpec(robot))
+    return Scene("keva", ("table", "plank", GOAL_TYPE), (table,), plank_specs(n) + (goal_marker(GOAL_MARKER),),
+                 RobotSpec(robot))
+
+
+def plank_names(scene: Scene) -> list[str]:
+    return [m.name for m in physical_objects(scene)]
 
 
 # ---------------------------------------------------------------------------- training pieces
@@ -121,8 +136,9 @@ class KevaDomain:
         pre, moved = PIECES[kind](rng)
         (x0, x1), (y0, y1) = TRAIN_ANCHOR_BOX
         anchor = frame(rng.uniform(x0, x1), rng.uniform(y0, y1), yaw=rng.uniform(-np.pi, np.pi))
-        names = [str(n) for n in rng.permutation(scene.movable_names())]
+        names = [str(n) for n in rng.permutation(plank_names(scene))]
         poses = {n: anchor @ p for n, p in zip(names, pre)}
+        poses[GOAL_MARKER] = anchor @ (pre + [moved])[0]
         spots = list(rng.permutation(len(TRAIN_SUPPLY)))
         for n in names[len(pre):]:
             xy = np.array(TRAIN_SUPPLY[spots.pop()]) + rng.uniform(-0.015, 0.015, 2)
@@ -133,8 +149,10 @@ class KevaDomain:
 
     # ------------------------------------------------------------------------ demonstrator
     def demonstrate(self, demo: ScriptedDemo, task: Task) -> list[Callable[[], None]]:
-        goal, poses = task.goal, task.initial.poses
-        spec = task.scene.movable[0]
+        goal = task.goal
+        planks = physical_objects(task.scene)
+        spec = planks[0]
+        poses = {m.name: task.initial.poses[m.name] for m in planks}  # markers are not planks to move
 
         def at(p: Pose, s: Pose) -> bool:
             return max(np.array(pose_error(spec, p, s)) / (0.005, 0.05)) <= 1
@@ -157,7 +175,8 @@ class KevaDomain:
         if n > len(grid):
             raise ValueError(f"{name} needs {n} planks; the supply grid holds {len(grid)}")
         scene = _scene(n, self.test_robot)
-        poses = {m: _flat_in(xy, 0.0) for m, xy in zip(scene.movable_names(), grid)}
+        poses = {m: _flat_in(xy, 0.0) for m, xy in zip(plank_names(scene), grid)}
+        poses[GOAL_MARKER] = TEST_ANCHOR @ slots[0]
         goal = StructureGoal(TEST_ANCHOR, tuple(("plank", p) for p in slots))
         return Task(name, self.name, scene, WorldState(poses, PANDA_HOME, {"gripper": None}), goal,
                     f"build {what} ({n} planks)")

@@ -9,6 +9,7 @@ scene:
   - table
   - bowl
   - glass
+  - loc
   robot:
     model: tiago
     base_pose:
@@ -67,6 +68,10 @@ scene:
       height: 0.07
     symmetry_axis: z
     symmetry_order: 0
+  - name: goal_bowl1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
@@ -75,6 +80,16 @@ initial:
       - -1.45
       - -0.77
       - 0.665
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_bowl1:
+      position:
+      - 1.6
+      - 0.25
+      - 0.755
       quaternion:
       - 0.0
       - 0.0

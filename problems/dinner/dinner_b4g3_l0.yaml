@@ -9,6 +9,7 @@ scene:
   - table
   - bowl
   - glass
+  - loc
   robot:
     model: tiago
     base_pose:
@@ -115,6 +116,34 @@ scene:
       height: 0.25
     symmetry_axis: z
     symmetry_order: 0
+  - name: goal_bowl1
+    type: loc
+    shape:
+      kind: marker
+  - name: goal_bowl2
+    type: loc
+    shape:
+      kind: marker
+  - name: goal_bowl3
+    type: loc
+    shape:
+      kind: marker
+  - name: goal_bowl4
+    type: loc
+    shape:
+      kind: marker
+  - name: goal_glass1
+    type: loc
+    shape:
+      kind: marker
+  - name: goal_glass2
+    type: loc
+    shape:
+      kind: marker
+  - name: goal_glass3
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
@@ -183,6 +212,76 @@ initial:
       - -1.45
       - 0.33
       - 0.755
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_bowl1:
+      position:
+      - 1.6
+      - -0.25
+      - 0.755
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_bowl2:
+      position:
+      - 0.7999999999999999
+      - -0.25
+      - 0.755
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_bowl3:
+      position:
+      - 1.6
+      - 0.25
+      - 0.755
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_bowl4:
+      position:
+      - 0.7999999999999999
+      - 0.25
+      - 0.755
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_glass1:
+      position:
+      - 1.4000000000000001
+      - 0.33
+      - 0.845
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_glass2:
+      position:
+      - 0.5999999999999999
+      - 0.33
+      - 0.845
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal_glass3:
+      position:
+      - 1.8
+      - -0.33
+      - 0.845
       quaternion:
       - 0.0
       - 0.0

@@ -8,6 +8,7 @@ scene:
   types:
   - table
   - block
+  - loc
   robot:
     model: tiago
     base_pose:
@@ -112,6 +113,10 @@ scene:
       - 0.152
       - 0.051
       - 0.03
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
@@ -205,6 +210,16 @@ initial:
       - 0.0
       - 0.0
       - 1.0
+    goal1:
+      position:
+      - 0.83
+      - 0.163
+      - 0.536
+      quaternion:
+      - 0.5
+      - -0.5000000000000002
+      - 0.4999999999999999
+      - 0.5000000000000001
   joints:
   - 0.0
   - 0.0

@@ -8,6 +8,7 @@ scene:
   types:
   - table
   - block
+  - loc
   robot:
     model: tiago
     base_pose:
@@ -88,6 +89,10 @@ scene:
       - 0.152
       - 0.051
       - 0.03
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
@@ -145,6 +150,16 @@ initial:
       position:
       - 1.185
       - -0.374
+      - 0.47500000000000003
+      quaternion:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 1.0
+    goal1:
+      position:
+      - 1.0
+      - 0.168
       - 0.47500000000000003
       quaternion:
       - 0.0

@@ -8,6 +8,7 @@ scene:
   types:
   - table
   - block
+  - loc
   robot:
     model: tiago
     base_pose:
@@ -88,6 +89,10 @@ scene:
       - 0.152
       - 0.051
       - 0.03
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
@@ -151,6 +156,16 @@ initial:
       - 0.0
       - 0.0
       - 1.0
+    goal1:
+      position:
+      - 0.9430000000000001
+      - 0.22
+      - 0.536
+      quaternion:
+      - -4.3297802811774664e-17
+      - -0.7071067811865476
+      - -4.3297802811774664e-17
+      - 0.7071067811865475
   joints:
   - 0.0
   - 0.0

@@ -9,6 +9,7 @@ scene:
   types:
   - table
   - plank
+  - loc
   robot:
     model: panda
     base_pose:
@@ -65,9 +66,23 @@ scene:
       - 0.117
       - 0.023
       - 0.0078
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
+    goal1:
+      position:
+      - 0.45
+      - 0.15000000000000002
+      - 0.0115
+      quaternion:
+      - 5.551115123125784e-17
+      - 0.7071067811865476
+      - 0.7071067811865476
+      - 5.551115123125784e-17
     plank1:
       position:
       - 0.33

@@ -8,6 +8,7 @@ scene:
   types:
   - table
   - plank
+  - loc
   robot:
     model: panda
     base_pose:
@@ -88,9 +89,23 @@ scene:
       - 0.117
       - 0.023
       - 0.0078
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
+    goal1:
+      position:
+      - 0.52
+      - 0.235
+      - 0.0039
+      quaternion:
+      - 0.0
+      - 0.0
+      - 1.0
+      - 2.220446049250313e-16
     plank1:
       position:
       - 0.33

@@ -8,6 +8,7 @@ scene:
   types:
   - table
   - plank
+  - loc
   robot:
     model: panda
     base_pose:
@@ -112,9 +113,23 @@ scene:
       - 0.117
       - 0.023
       - 0.0078
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
+    goal1:
+      position:
+      - 0.5
+      - 0.15
+      - 0.0585
+      quaternion:
+      - 0.7071067811865477
+      - -2.220446049250313e-16
+      - 0.7071067811865475
+      - 1.6653345369377348e-16
     plank1:
       position:
       - 0.33

@@ -8,6 +8,7 @@ scene:
   types:
   - table
   - plank
+  - loc
   robot:
     model: panda
     base_pose:
@@ -112,9 +113,23 @@ scene:
       - 0.117
       - 0.023
       - 0.0078
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
+    goal1:
+      position:
+      - 0.45
+      - 0.15000000000000002
+      - 0.0585
+      quaternion:
+      - 0.5
+      - -0.5000000000000002
+      - 0.4999999999999999
+      - 0.5000000000000001
     plank1:
       position:
       - 0.33

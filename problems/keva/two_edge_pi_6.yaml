@@ -8,6 +8,7 @@ scene:
   types:
   - table
   - plank
+  - loc
   robot:
     model: panda
     base_pose:
@@ -88,9 +89,23 @@ scene:
       - 0.117
       - 0.023
       - 0.0078
+  - name: goal1
+    type: loc
+    shape:
+      kind: marker
   frames: []
 initial:
   poses:
+    goal1:
+      position:
+      - 0.5
+      - 0.125
+      - 0.0115
+      quaternion:
+      - 0.49999999999999994
+      - -0.5000000000000001
+      - -0.5000000000000001
+      - 0.49999999999999994
     plank1:
       position:
       - 0.33

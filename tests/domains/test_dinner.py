@@ -10,12 +10,13 @@ from lamp_pddl.demos import DemoConfig, generate_dataset
 from lamp_pddl.domains import get_domain
 from lamp_pddl.domains.base import FailurePlan, ScriptedDemo, run_script
 from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp, TiagoScript, pick_poses
-from lamp_pddl.domains.dinner import GRASPS
+from lamp_pddl.domains.dinner import GRASPS, marker_of
 from lamp_pddl.errors import IKFailure
 from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.support import check_support
-from lamp_pddl.task import PoseGoal, Task, goal_satisfied
+from lamp_pddl.shapes import Marker
+from lamp_pddl.task import PoseGoal, Task, goal_satisfied, physical_objects
 from lamp_pddl.validate import validate_dataset, validate_trajectory
 
 DOMAIN = get_domain("dinner")
@@ -42,13 +43,20 @@ def _free_and_supported(task, state):
         assert check_support(task.scene.body(name), pose, rest).supported, name
 
 
+def _objects(task, state):
+    """Poses of the bowls and glasses (goal markers left out)."""
+    return {m.name: state.poses[m.name] for m in physical_objects(task.scene)}
+
+
 def _table(task, name):
     return next(f for f in task.scene.fixed if f.name == name)
 
 
 def test_training_scene_is_one_scene_with_a_bowl_and_a_glass():
     scene = DOMAIN.training_scene()
-    assert sorted((m.name, m.type) for m in scene.movable) == [("bowl1", "bowl"), ("glass1", "glass")]
+    assert sorted((m.name, m.type) for m in physical_objects(scene)) == [("bowl1", "bowl"), ("glass1", "glass")]
+    markers = sorted((m.name, m.type) for m in scene.movable if isinstance(m.shape, Marker))
+    assert markers == [("goal_bowl1", "loc"), ("goal_glass1", "loc")] and "loc" in scene.types
     assert sorted(f.name for f in scene.fixed) == ["dining_table", "side_table"]
     assert scene.robot.model == "tiago"
     for seed in range(5):
@@ -66,6 +74,15 @@ def test_training_tasks_are_collision_free_supported_and_not_yet_solved(seed):
     assert goal_satisfied(task, goal) == (True, [])
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_training_markers_sit_at_the_target_and_at_the_unmoved_start(seed):
+    task = DOMAIN.training_task(np.random.default_rng(seed))
+    (moved, target), = task.goal.targets
+    for obj in ("bowl1", "glass1"):
+        expected = target if obj == moved else task.initial.poses[obj]
+        assert task.initial.poses[marker_of(obj)].is_close(expected, 1e-12, 1e-12)
+
+
 def test_both_kinds_are_moved_in_training():
     moved = {DOMAIN.training_task(np.random.default_rng(seed)).goal.targets[0][0] for seed in range(12)}
     assert moved == {"bowl1", "glass1"}
@@ -74,12 +91,14 @@ def test_both_kinds_are_moved_in_training():
 def test_test_tasks_up_to_8_objects_are_sound(tmp_path):
     tasks = DOMAIN.test_tasks()
     assert len(tasks) >= 12
-    counts = sorted(len(build().scene.movable) for build in tasks.values())
+    counts = sorted(len(physical_objects(build().scene)) for build in tasks.values())
     assert counts[0] == 1 and counts[-1] == 8
     for name, build in tasks.items():
         task = build()
         assert task.scene.robot.model == "tiago" and isinstance(task.goal, PoseGoal)
-        assert sorted(o for o, _ in task.goal.targets) == sorted(task.scene.movable_names())
+        assert sorted(o for o, _ in task.goal.targets) == sorted(m.name for m in physical_objects(task.scene))
+        for obj, target in task.goal.targets:  # one marker per object, at its target
+            assert task.initial.poses[marker_of(obj)].is_close(target, 1e-12, 1e-12)
         assert Task.load(task.save(tmp_path / f"{name}.yaml")) == task
         _free_and_supported(task, task.initial)
         assert not goal_satisfied(task, task.initial)[0]
@@ -88,10 +107,10 @@ def test_test_tasks_up_to_8_objects_are_sound(tmp_path):
         assert goal_satisfied(task, goal) == (True, []), name
         side, dining = _table(task, "side_table"), _table(task, "dining_table")
         for state, table in ((task.initial, side), (goal, dining)):
-            for obj, pose in state.poses.items():  # on the right table
+            for obj, pose in _objects(task, state).items():  # on the right table
                 rest = [(f.spec, f.pose) for f in task.scene.fixed]
                 assert check_support(task.scene.body(obj), pose, rest).supporters == (table.name,), name
-            for (a, pa), (b, pb) in combinations(state.poses.items(), 2):  # room for the hand
+            for (a, pa), (b, pb) in combinations(_objects(task, state).items(), 2):  # room for the hand
                 gap = np.linalg.norm(np.subtract(pa.position[:2], pb.position[:2]))
                 gap -= task.scene.body(a).shape.radius + task.scene.body(b).shape.radius
                 assert gap >= 0.09, (name, a, b)
@@ -133,7 +152,7 @@ def test_every_test_object_is_graspable_among_its_neighbours():
         for state, table in ((task.initial, "side_table"), (DOMAIN.goal_state(task), "dining_table")):
             b = _backend(task, state)
             script = TiagoScript(ScriptedDemo(b, np.random.default_rng(0)))
-            for obj, pose in state.poses.items():
+            for obj, pose in _objects(task, state).items():
                 try:
                     script.plan_poses(_table(task, table), np.array(pose.position[:2]),
                                       pick_poses(_grasp(task, obj), pose.position))
@@ -172,9 +191,14 @@ def dataset(tmp_path_factory):
 def test_every_demo_passes_the_validator(dataset):
     root, _, _ = dataset
     rows = validate_dataset(root)
+    ds = Dataset.open(root)
     for r in rows:
-        assert Task.load(Dataset.open(root).task_path(r["demo"])).scene == DOMAIN.training_scene()
+        assert Task.load(ds.task_path(r["demo"])).scene == DOMAIN.training_scene()
         assert r["valid"], f"demo {r['demo']}: {r}"
+        traj = ds.read_demo(r["demo"])
+        for marker in ("goal_bowl1", "goal_glass1"):  # recorded, never held, never moved
+            k = traj.bodies.index(marker)
+            assert np.all(traj.held != k) and np.all(traj.poses[:, k] == traj.poses[0, k])
     n = len(rows)
     assert n == 10
 

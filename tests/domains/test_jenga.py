@@ -13,7 +13,8 @@ from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.scene import WorldState
 from lamp_pddl.support import check_support
-from lamp_pddl.task import Task, goal_satisfied
+from lamp_pddl.shapes import Marker
+from lamp_pddl.task import Task, goal_satisfied, physical_objects
 from lamp_pddl.validate import validate_trajectory
 
 DOMAIN = get_domain("jenga")
@@ -24,11 +25,17 @@ def backend():
     return create_backend("pinocchio")
 
 
+def blocks(task: Task, state: WorldState | None = None) -> dict[str, Pose]:
+    """The blocks' poses (the goal marker left out)."""
+    state = state or task.initial
+    return {m.name: state.poses[m.name] for m in physical_objects(task.scene)}
+
+
 def goal_state(task: Task) -> WorldState:
     slots = [p for _, p in task.goal.world_slots()]
-    names = task.scene.movable_names()
+    names = list(blocks(task))
     assert len(slots) == len(names)
-    return WorldState(dict(zip(names, slots)), task.initial.joints, {"gripper": None})
+    return WorldState({**task.initial.poses, **dict(zip(names, slots))}, task.initial.joints, {"gripper": None})
 
 
 def assert_sound(backend, task: Task, state: WorldState) -> None:
@@ -43,7 +50,7 @@ def assert_sound(backend, task: Task, state: WorldState) -> None:
 
 def on_table(task: Task, state: WorldState) -> bool:
     spec = task.scene.movable[0]
-    pts = np.concatenate([p.transform_points(spec.shape.surface_points(0.05)) for p in state.poses.values()])
+    pts = np.concatenate([p.transform_points(spec.shape.surface_points(0.05)) for p in blocks(task, state).values()])
     return (np.all(np.abs(pts[:, 0] - TABLE_X) <= TABLE_SIZE[0] / 2 + 1e-9)
             and np.all(np.abs(pts[:, 1]) <= TABLE_SIZE[1] / 2 + 1e-9) and np.all(pts[:, 2] >= TABLE_H - 1e-6))
 
@@ -72,13 +79,25 @@ def test_training_tasks_share_the_scene_and_are_sound(seed, backend):
     assert_sound(backend, task, task.initial)
     assert on_table(task, task.initial) and not goal_satisfied(task, task.initial)[0]
     slot = [s for _, s in task.goal.world_slots() if not any(p.is_close(s, 1e-9, 1e-9)
-                                                             for p in task.initial.poses.values())]
+                                                             for p in blocks(task).values())]
     assert len(slot) == 1
-    filled = {n for n, p in task.initial.poses.items()
+    filled = {n for n, p in blocks(task).items()
               if any(p.is_close(s, 1e-9, 1e-9) for _, s in task.goal.world_slots())}
-    done = task.initial.with_pose(sorted(set(task.initial.poses) - filled)[0], slot[0])
+    done = task.initial.with_pose(sorted(set(blocks(task)) - filled)[0], slot[0])
     assert_sound(backend, task, done)
     assert on_table(task, done) and goal_satisfied(task, done)[0]
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_training_goal_marker_sits_at_the_first_slot(seed):
+    task = DOMAIN.training_task(np.random.default_rng([0, seed]))
+    spec = task.scene.body("goal1")
+    assert spec.type == "loc" and isinstance(spec.shape, Marker) and "loc" in task.scene.types
+    assert [m.name for m in task.scene.movable if isinstance(m.shape, Marker)] == ["goal1"]
+    first = task.goal.world_slots()[0][1]
+    assert task.initial.poses["goal1"].is_close(first, 1e-12, 1e-12)
+    pre_placed = [n for n, p in blocks(task).items() if p.is_close(first, 1e-9, 1e-9)]
+    assert len(pre_placed) == (1 if len(task.goal.slots) > 1 else 0)
 
 
 def test_training_draws_every_piece():
@@ -89,7 +108,7 @@ def test_training_draws_every_piece():
 def test_test_tasks(backend, tmp_path):
     tasks = DOMAIN.test_tasks()
     assert len(tasks) >= 12
-    sizes = {name: len(build().scene.movable) for name, build in tasks.items()}
+    sizes = {name: len(physical_objects(build().scene)) for name, build in tasks.items()}
     assert max(sizes.values()) == 24 and min(sizes.values()) == 3
     assert {"jenga_tower_24", "stonehenge_18", "arch_3", "wall_6"} <= set(tasks)
     for name, build in tasks.items():
@@ -101,7 +120,8 @@ def test_test_tasks(backend, tmp_path):
         assert goal_satisfied(task, goal_state(task))[0] and not goal_satisfied(task, task.initial)[0]
         # Tiago starts at the origin, away from the table: it has to drive to reach anything
         base = np.array(task.initial.joints[:2])
-        assert min(np.linalg.norm(np.array(p.position[:2]) - base) for p in task.initial.poses.values()) > 0.8
+        assert min(np.linalg.norm(np.array(p.position[:2]) - base) for p in blocks(task).values()) > 0.8
+        assert task.initial.poses["goal1"].is_close(task.goal.world_slots()[0][1], 1e-12, 1e-12)
         assert Task.load(task.save(tmp_path / f"{name}.yaml")) == task
 
 
@@ -110,7 +130,7 @@ def test_tiago_can_reach_a_block(backend):
     geometry stays clear of the block (Tiago's URDF safety box around the hand would not)."""
     task = DOMAIN.training_task(np.random.default_rng([0, 0]))
     backend.load(task.scene)
-    name, block = next((n, p) for n, p in sorted(task.initial.poses.items()) if p.position[1] < 0)
+    name, block = next((n, p) for n, p in sorted(blocks(task).items()) if p.position[1] < 0)
     q = np.array(task.initial.joints)
     q[:3] = (block.position[0] - 0.7, block.position[1], 0.0)
     backend.set_state(task.initial.with_joints(q))
@@ -138,6 +158,8 @@ def test_demos_pass_the_validator(tmp_path):
         result = validate_trajectory(backend, traj, task=task if traj.success else None)
         assert result.valid, f"demo {i} ({task.description}): {result}"
         outcomes.append(traj.success)
+        k = traj.bodies.index("goal1")  # the marker is recorded, never held, never moved
+        assert np.all(traj.held != k) and np.all(traj.poses[:, k] == traj.poses[0, k])
     assert any(outcomes)
 
 

@@ -12,7 +12,8 @@ from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.scene import WorldState
 from lamp_pddl.support import check_support
-from lamp_pddl.task import Task, goal_satisfied
+from lamp_pddl.shapes import Marker
+from lamp_pddl.task import Task, goal_satisfied, physical_objects
 from lamp_pddl.validate import validate_trajectory
 
 DOMAIN = get_domain("keva")
@@ -23,12 +24,18 @@ def backend():
     return create_backend("pinocchio")
 
 
+def planks(task: Task, state: WorldState | None = None) -> dict[str, Pose]:
+    """The planks' poses (the goal marker left out)."""
+    state = state or task.initial
+    return {m.name: state.poses[m.name] for m in physical_objects(task.scene)}
+
+
 def goal_state(task: Task) -> WorldState:
-    """Every plank at its slot (slot i for plank i)."""
+    """Every plank at its slot (slot i for plank i); the marker stays."""
     slots = [p for _, p in task.goal.world_slots()]
-    names = task.scene.movable_names()
+    names = list(planks(task))
     assert len(slots) == len(names)
-    return WorldState(dict(zip(names, slots)), task.initial.joints, {"gripper": None})
+    return WorldState({**task.initial.poses, **dict(zip(names, slots))}, task.initial.joints, {"gripper": None})
 
 
 def assert_sound(backend, task: Task, state: WorldState) -> None:
@@ -68,15 +75,29 @@ def test_training_tasks_share_the_scene_and_are_sound(seed, backend):
     assert_sound(backend, task, task.initial)
     assert not goal_satisfied(task, task.initial)[0]
     # the structure with the moved plank added is sound too: move a free plank into the open slot
-    filled = {n for n, p in task.initial.poses.items()
+    filled = {n for n, p in planks(task).items()
               if any(p.is_close(s, 1e-9, 1e-9) for _, s in task.goal.world_slots())}
     slot = [s for _, s in task.goal.world_slots() if not any(p.is_close(s, 1e-9, 1e-9)
-                                                             for p in task.initial.poses.values())]
+                                                             for p in planks(task).values())]
     assert len(slot) == 1
-    free = sorted(set(task.initial.poses) - filled)[0]
+    free = sorted(set(planks(task)) - filled)[0]
     done = task.initial.with_pose(free, slot[0])
     assert_sound(backend, task, done)
     assert goal_satisfied(task, done)[0]
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_training_goal_marker_sits_at_the_first_slot(seed):
+    """goal1 (type goal, a Marker) is at anchor @ slots[0]: the first pre-placed plank, or
+    the moved plank's target when none is pre-placed."""
+    task = DOMAIN.training_task(np.random.default_rng([0, seed]))
+    spec = task.scene.body("goal1")
+    assert spec.type == "loc" and isinstance(spec.shape, Marker) and "loc" in task.scene.types
+    assert [m.name for m in task.scene.movable if isinstance(m.shape, Marker)] == ["goal1"]
+    first = task.goal.world_slots()[0][1]
+    assert task.initial.poses["goal1"].is_close(first, 1e-12, 1e-12)
+    pre_placed = [n for n, p in planks(task).items() if p.is_close(first, 1e-9, 1e-9)]
+    assert len(pre_placed) == (1 if len(task.goal.slots) > 1 else 0)
 
 
 def test_training_draws_every_piece():
@@ -87,7 +108,7 @@ def test_training_draws_every_piece():
 def test_test_tasks(backend, tmp_path):
     tasks = DOMAIN.test_tasks()
     assert len(tasks) >= 12
-    sizes = {name: len(build().scene.movable) for name, build in tasks.items()}
+    sizes = {name: len(physical_objects(build().scene)) for name, build in tasks.items()}
     assert max(sizes.values()) == 30 and min(sizes.values()) == 3
     for name in ("pi_tower_9", "triple_pi_6", "triple_pi_9", "flat_tower_6", "flat_tower_24", "three_towers_24",
                  "flat_three_towers_12", "house_2d_6", "twin_stacked_pi_30", "stonehenge_18", "two_pi_6"):
@@ -98,8 +119,10 @@ def test_test_tasks(backend, tmp_path):
         assert_sound(backend, task, task.initial)
         assert_sound(backend, task, goal_state(task))
         assert goal_satisfied(task, goal_state(task))[0] and not goal_satisfied(task, task.initial)[0]
+        # the goal marker anchors the structure at its first slot
+        assert task.initial.poses["goal1"].is_close(task.goal.anchor @ task.goal.slots[0][1], 1e-12, 1e-12)
         # the supply lies on the table, clear of the structure, within the Panda's reach
-        for pose in task.initial.poses.values():
+        for pose in planks(task).values():
             assert np.isclose(pose.position[2], st.T / 2) and np.linalg.norm(pose.position[:2]) < 0.75
         assert Task.load(task.save(tmp_path / f"{name}.yaml")) == task
 
@@ -128,3 +151,28 @@ def test_demos_pass_the_validator(dataset, backend):
         outcomes.append(traj.success)
     assert any(outcomes)
     assert sum(1 for _, t in ds if t.success) >= 5  # about half of 20 succeed
+
+
+def test_demos_record_the_goal_marker_and_never_move_it(dataset):
+    ds = Dataset.open(dataset)
+    assert ds.manifest.scene == DOMAIN.training_scene()
+    for i, traj in ds:
+        task = Task.load(ds.task_path(i))
+        k = traj.bodies.index("goal1")
+        assert np.all(traj.held != k)
+        assert np.array_equal(traj.poses[:, k], np.repeat(traj.poses[:1, k], traj.n_steps, axis=0))
+        assert traj.state(0).poses["goal1"].is_close(task.initial.poses["goal1"], 1e-12, 1e-12)
+
+
+def test_cli_dataset_records_the_marker_and_validates(tmp_path, capsys):
+    """`lamp-pddl demos keva -n 4` then `lamp-pddl validate --dataset`: every demo valid."""
+    from lamp_pddl.cli.main import main
+
+    root = tmp_path / "ds"
+    assert main(["demos", "keva", "-n", "4", "--seed", "0", "-o", str(root), "--quiet"]) == 0
+    ds = Dataset.open(root)
+    assert ds.manifest.scene == DOMAIN.training_scene() and "loc" in ds.manifest.scene.types
+    assert all("goal1" in traj.bodies for _, traj in ds)
+    capsys.readouterr()
+    assert main(["validate", "--dataset", str(root)]) == 0
+    assert "4 valid, 0 invalid of 4 demos" in capsys.readouterr().out

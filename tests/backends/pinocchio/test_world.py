@@ -89,3 +89,45 @@ def test_set_state_round_trip_with_held_object():
     out = b.get_state()
     assert out.held == {"gripper": "can0"}
     assert out.poses["can0"].is_close(held.poses["can0"], 1e-9, 1e-9)
+
+
+# ------------------------------------------------------------------ markers
+def _marker_scene():
+    from lamp_pddl.shapes import Marker
+
+    s = _stack_scene()
+    markers = (ObjectSpec("goal1", "loc", Marker()), ObjectSpec("goal2", "loc", Marker()))
+    fixed_marker = FixedObject(ObjectSpec("spot", "loc", Marker()), Pose((0.4, 0.0, 0.075)))
+    return Scene("marked", s.types + ("loc",), s.fixed + (fixed_marker,), s.movable + markers, s.robot)
+
+
+def test_markers_have_no_geometry_and_never_collide():
+    from lamp_pddl.errors import GraspError, InputError
+
+    plain, marked = create_backend("pinocchio"), create_backend("pinocchio")
+    plain.load(_stack_scene())
+    marked.load(_marker_scene())
+    world = marked.world
+    assert len(world.gmodel.geometryObjects) == len(plain.world.gmodel.geometryObjects)
+    assert len(world.kind) == len(world.owner) == len(world.gmodel.geometryObjects)
+    assert world.markers == {"goal1", "goal2", "spot"} and not world.markers & set(world.index)
+    assert not world.markers & set(world.owner)
+    # the gripper and a can both sit on goal1 (the can also on the fixed marker): no collision
+    q = marked.inverse_kinematics("gripper", Pose((0.4, 0.0, 0.075), SIDE), config=IKConfig(collision_free=False))
+    st = marked.get_state().with_joints(q).with_pose("can0", Pose((0.4, 0.0, 0.075)))
+    st = st.with_pose("can1", Pose((0.4, 0.3, 0.075))).with_pose("can2", Pose((0.4, -0.3, 0.075)))
+    st = st.with_pose("goal1", Pose((0.4, 0.0, 0.075))).with_pose("goal2", Pose((0.4, 0.3, 0.075)))
+    marked.set_state(st)
+    assert not marked.in_collision(), marked.colliding_pairs()
+    assert not marked.config_collides(q)
+    assert marked.get_state().poses["goal1"] == Pose((0.4, 0.0, 0.075))  # markers are part of the state
+    with pytest.raises(GraspError, match="marker"):
+        marked.grasp("gripper", "goal1")
+    with pytest.raises(InputError, match="marker") as info:
+        marked.set_state(st.with_held("gripper", "goal1"))
+    assert info.value.field == "held.gripper"
+    # holding a real can works as before, and its release ignores the marker under it
+    marked.grasp("gripper", "can0")
+    assert marked.get_state().held == {"gripper": "can0"}
+    assert marked.release("gripper").supporters == ("table",)
+    assert not marked.in_collision(), marked.colliding_pairs()
