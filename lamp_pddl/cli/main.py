@@ -187,6 +187,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("dataset")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_inspect)
+
+    from lamp_pddl.cli.learn_cmds import add_commands
+
+    add_commands(sub)
     return parser
 
 

@@ -1,0 +1,171 @@
+"""Stage 5: abstract traces -> invented lifted actions (LAMP Sec. 3.3, App. D, Alg. 3).
+
+1. Every change of abstract state in a demo is a transition ``s -> s'`` with added atoms
+   ``s' - s`` and deleted atoms ``s - s'``.
+2. **Lifting.** Objects in changed atoms become typed variables ``?<type>_p<k>``; the numbering
+   is the one (over permutations within each type) giving the smallest lifted effect, so the
+   same change by different objects lifts identically. Unchanged *context* objects become extra
+   parameters ``?<type>_extra_p<k>``: those linked to a changed object by a region relation
+   (not a ``_0`` relation) in ``s``, and robot parts linked by any relation (the acting gripper).
+   Static bodies are hubs (a table relates to every can on it), so links *from* a changed static
+   body bring in nothing: moving one can off a table does not involve the other cans.
+3. **Clustering** by the lifted (added, deleted) sets; one action per cluster with at least
+   ``min_support`` transitions.
+4. **Effects**: the cluster's sets; an added pair relation also deletes the pair's other
+   relations (they are mutually exclusive), so the action is correct from any state.
+5. **Preconditions**: the intersection of the lifted pre-states, then the paper's pruning:
+   drop atoms that mention no changed object *and* whose predicate never changes in any
+   demonstration (static context such as where a table stands).
+6. **Parameters** in the order they first appear in the alphanumerically sorted atoms; every
+   pair of same-type parameters must be distinct objects.
+
+Atoms are plain ``(predicate, (arg, ...))`` tuples here; :mod:`lamp_pddl.learn.model` turns the
+result into the typed PDDL structs.
+"""
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+Atom = tuple[str, tuple[str, ...]]
+LiftedKey = tuple[tuple[Atom, ...], tuple[Atom, ...]]
+
+
+@dataclass(frozen=True)
+class ActionConfig:
+    min_support: int = 2
+    """Transitions a cluster needs to become an action (a one-off boundary flicker is noise)."""
+    max_permutations: int = 5040
+
+
+@dataclass(frozen=True)
+class InventedAction:
+    name: str
+    parameters: tuple[tuple[str, str], ...]
+    """(variable name without '?', type), in order."""
+    preconditions: tuple[Atom, ...]
+    add_effects: tuple[Atom, ...]
+    delete_effects: tuple[Atom, ...]
+    support: int
+    """Number of demonstrated transitions in the cluster."""
+    changed: tuple[str, ...]
+    """Variables of the objects the action changes."""
+
+
+@dataclass(frozen=True)
+class Transition:
+    demo: int
+    step: int
+    before: frozenset[Atom]
+    after: frozenset[Atom]
+
+
+def transitions(traces: list[tuple[int, list[int], list[frozenset[Atom]]]]) -> list[Transition]:
+    """All state changes of ``(demo, steps, states)`` traces, in demo and step order."""
+    out = []
+    for demo, steps, states in traces:
+        for k in range(1, len(states)):
+            if states[k] != states[k - 1]:
+                out.append(Transition(demo, int(steps[k]), states[k - 1], states[k]))
+    return out
+
+
+def _lift(atoms, mapping: dict[str, str]) -> tuple[Atom, ...]:
+    return tuple(sorted((p, tuple(mapping[a] for a in args)) for p, args in atoms))
+
+
+def _canonical_changed(add, dele, types: dict[str, str], cfg: ActionConfig) -> dict[str, str]:
+    changed = sorted({a for _, args in list(add) + list(dele) for a in args})
+    by_type: dict[str, list[str]] = {}
+    for o in changed:
+        by_type.setdefault(types[o], []).append(o)
+    groups = sorted(by_type.items())
+    options = [list(itertools.permutations(objs)) for _, objs in groups]
+    total = 1
+    for o in options:
+        total *= len(o)
+    if total > cfg.max_permutations:  # too many same-type objects: fall back to name order
+        options = [[tuple(objs)] for _, objs in groups]
+    best, best_key = None, None
+    for combo in itertools.product(*options):
+        mapping = {}
+        for (t, _), perm in zip(groups, combo):
+            for k, o in enumerate(perm, start=1):
+                mapping[o] = f"{t}_p{k}"
+        key = (_lift(add, mapping), _lift(dele, mapping))
+        if best_key is None or key < best_key:
+            best, best_key = mapping, key
+    return best or {}
+
+
+def lift_transition(tr: Transition, types: dict[str, str], none_preds: set[str], robot: set[str],
+                    cfg: ActionConfig, static: frozenset[str] = frozenset()) -> tuple[LiftedKey, tuple[Atom, ...], dict[str, str]]:
+    """Lifted (add, delete) key, lifted pre-state and the object -> variable mapping."""
+    add, dele = tr.after - tr.before, tr.before - tr.after
+    mapping = _canonical_changed(add, dele, types, cfg)
+    changed = set(mapping)
+    links: dict[str, list[str]] = {}
+    for p, args in sorted(tr.before):
+        touched = set(args) & changed
+        if not touched:
+            continue
+        for o in args:
+            if o in changed:
+                continue
+            if o not in robot and (p in none_preds or not (touched - static)):
+                continue
+            pattern = "%s(%s)" % (p, ",".join(mapping.get(a, "*") for a in args))
+            links.setdefault(o, []).append(pattern)
+    extras = sorted(links, key=lambda o: (types[o], sorted(links[o]), o))
+    counters: dict[str, int] = {}
+    full = dict(mapping)
+    for o in extras:
+        counters[types[o]] = counters.get(types[o], 0) + 1
+        full[o] = f"{types[o]}_extra_p{counters[types[o]]}"
+    pre = tuple(sorted((p, tuple(full[a] for a in args)) for p, args in tr.before if all(a in full for a in args)))
+    return (_lift(add, mapping), _lift(dele, mapping)), pre, full
+
+
+def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: set[str], robot: set[str],
+                   families: dict[str, tuple[str, ...]], cfg: ActionConfig = ActionConfig(),
+                   static: frozenset[str] = frozenset()) -> list[InventedAction]:
+    """Cluster, intersect, prune and name actions (see the module docstring)."""
+    clusters: dict[LiftedKey, list[tuple[Atom, ...]]] = {}
+    var_types: dict[str, str] = {}
+    changing_preds: set[str] = set()
+    for tr in trans:
+        key, pre, mapping = lift_transition(tr, types, none_preds, robot, cfg, frozenset(static))
+        clusters.setdefault(key, []).append(pre)
+        for o, v in mapping.items():
+            var_types[v] = types[o]
+        changing_preds |= {p for p, _ in tr.after ^ tr.before}
+    actions = []
+    for key in sorted(clusters):
+        members = clusters[key]
+        if len(members) < cfg.min_support:
+            continue
+        add, dele = key
+        changed_vars = sorted({v for _, args in add + dele for v in args})
+        pre = set(members[0])
+        for m in members[1:]:
+            pre &= set(m)
+        pre = {a for a in pre if (set(a[1]) & set(changed_vars)) or a[0] in changing_preds}
+        delete = set(dele)
+        for p, args in add:
+            delete |= {(q, args) for q in families.get(p, ()) if q != p}
+        delete -= set(add)
+        atoms = sorted(pre | set(add) | delete, key=_pddl)
+        params: list[str] = []
+        for _, args in atoms:
+            for v in args:
+                if v not in params:
+                    params.append(v)
+        actions.append(InventedAction("", tuple((v, var_types[v]) for v in params), tuple(sorted(pre, key=_pddl)),
+                                      tuple(sorted(add, key=_pddl)), tuple(sorted(delete, key=_pddl)),
+                                      len(members), tuple(changed_vars)))
+    return [InventedAction(f"a{k}", a.parameters, a.preconditions, a.add_effects, a.delete_effects, a.support,
+                           a.changed) for k, a in enumerate(actions, start=1)]
+
+
+def _pddl(atom: Atom) -> str:
+    return "(%s %s)" % (atom[0], " ".join("?" + a for a in atom[1]))

@@ -1,0 +1,162 @@
+"""Stage 3: regions -> invented relations, and the classifiers that evaluate them on any state.
+
+For each ordered type pair ``(t1, t2)`` with regions ``1..K`` (LAMP Sec. 3.2):
+
+* ``t1_t2_k(x, y)``: ``y``'s pose relative to ``x`` (and, for gripper pairs, the grasp channel)
+  is in region ``k``. A pair is in at most one region (the best-scoring member), so the pair's
+  relations are mutually exclusive;
+* ``t1_t2_0(x, y)``: in none of the pair's regions;
+* ``free_t1_t2_k(x)``: region ``k`` of ``x`` has room for another ``t2``: some stored sample of
+  the region is at least two radii from every ``t2`` already in it (the paper's free-volume
+  relation: a gripper's holding region holds one can). Only for regions of robot parts and
+  movable objects: the capacity of a table or a box is not something one-object demonstrations
+  can reveal (every demo leaves it with room), so it is left to refinement's collision checks.
+
+:class:`Vocabulary` labels whole trajectories at once: ``labels[t, p]`` is the region index
+(0 = none) of object pair ``p`` of each pair table at step ``t``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lamp_pddl.geometry import relative_arrays
+from lamp_pddl.learn.objects import STATIC, LearnerObject
+from lamp_pddl.learn.relposes import fold_primary
+from lamp_pddl.learn.regions import Region
+from lamp_pddl.learn.samples import PairTable, demo_pair_features, nearest_static_mask
+
+Atom = tuple[str, tuple[str, ...]]
+
+
+def relation_name(types: tuple[str, str], k: int) -> str:
+    return f"{types[0]}_{types[1]}_{k}"
+
+
+def free_name(types: tuple[str, str], k: int) -> str:
+    return f"free_{types[0]}_{types[1]}_{k}"
+
+
+@dataclass(frozen=True, eq=False)
+class PairVocabulary:
+    table: PairTable
+    regions: tuple[Region, ...]
+
+
+class Vocabulary:
+    """The invented relations of a model, evaluated on learner objects."""
+
+    def __init__(self, objects: tuple[LearnerObject, ...], pairs: tuple[PairVocabulary, ...]):
+        self.objects = objects
+        self.pairs = tuple(p for p in pairs if p.regions)
+        self.index = {o.name: i for i, o in enumerate(objects)}
+
+    # ------------------------------------------------------------------ names
+    def predicates(self) -> list[tuple[str, tuple[str, ...]]]:
+        """(name, argument types) of every relation, in a fixed order."""
+        out = []
+        for pv in self.pairs:
+            t = pv.table.types
+            out += [(relation_name(t, k), t) for k in range(len(pv.regions) + 1)]
+        for pv in self.pairs:
+            if self._has_free(pv):
+                t = pv.table.types
+                out += [(free_name(t, k), (t[0],)) for k in range(1, len(pv.regions) + 1)]
+        return out
+
+    def _has_free(self, pv: PairVocabulary) -> bool:
+        return self.objects[pv.table.pairs[0][0]].role != STATIC
+
+    def none_predicates(self) -> set[str]:
+        return {relation_name(pv.table.types, 0) for pv in self.pairs}
+
+    # ------------------------------------------------------------------ classification
+    def labels(self, poses: np.ndarray, held: np.ndarray) -> list[np.ndarray]:
+        """Per pair table, ``(steps, pairs)`` region labels (0 = none) for poses ``(T, n, 7)``."""
+        out = []
+        for pv in self.pairs:
+            feats, ch = demo_pair_features(self.objects, pv.table, poses, held)
+            flat = feats.reshape(-1, feats.shape[-1])
+            best = np.zeros(flat.shape[0])
+            lab = np.zeros(flat.shape[0], np.int16)
+            chf = ch.reshape(-1)
+            for k, r in enumerate(pv.regions, start=1):
+                ok = chf == r.channel
+                if not ok.any():
+                    continue
+                sc = np.full(flat.shape[0], -np.inf)
+                sc[ok] = r.score(flat[ok])
+                better = (sc >= 0) & ((lab == 0) | (sc > best))
+                lab[better] = k
+                best[better] = sc[better]
+            lab = lab.reshape(ch.shape)
+            lab[~nearest_static_mask(self.objects, pv.table, poses)] = 0
+            out.append(lab)
+        return out
+
+    def free(self, poses: np.ndarray, labels: list[np.ndarray]) -> list[np.ndarray]:
+        """Per pair table, ``(steps, primaries, K)`` booleans: region k of a primary has room."""
+        out = []
+        for pv, lab in zip(self.pairs, labels):
+            prim = sorted({i for i, _ in pv.table.pairs})
+            T = poses.shape[0]
+            if not self._has_free(pv):
+                out.append(np.ones((T, 0, 0), dtype=bool))
+                continue
+            res = np.ones((T, len(prim), len(pv.regions)), dtype=bool)
+            for pi, a in enumerate(prim):
+                cols = [c for c, (i, _) in enumerate(pv.table.pairs) if i == a]
+                bs = [pv.table.pairs[c][1] for c in cols]
+                rel, q = relative_arrays(poses[:, [a], :3], poses[:, [a], 3:], poses[:, bs, :3], poses[:, bs, 3:])
+                rel, _ = fold_primary(self.objects[a], rel, q)
+                clear = np.array([2.0 * self.objects[b].radius for b in bs])
+                for k, r in enumerate(pv.regions, start=1):
+                    inside = lab[:, cols] == k  # (T, nb)
+                    rows = np.flatnonzero(inside.any(axis=1))
+                    if not len(rows):
+                        continue
+                    d = np.linalg.norm(r.samples[None, :, None, :3] - rel[rows, None, :, :], axis=-1)
+                    blocked = (d < clear[None, None, :]) & inside[rows, None, :]
+                    res[rows, pi, k - 1] = ~np.all(blocked.any(axis=2), axis=1)
+            out.append(res)
+        return out
+
+    def codes(self, poses: np.ndarray, held: np.ndarray) -> np.ndarray:
+        """``(steps, columns)`` integer code of the abstract state: labels, then free flags."""
+        labels = self.labels(poses, held)
+        free = self.free(poses, labels)
+        cols = [lab.astype(np.int16) for lab in labels] + [f.reshape(f.shape[0], -1).astype(np.int16) for f in free]
+        return np.concatenate(cols, axis=1) if cols else np.zeros((poses.shape[0], 0), np.int16)
+
+    def decode(self, code: np.ndarray) -> frozenset[Atom]:
+        """The set of ground atoms a code row stands for."""
+        names = [o.name for o in self.objects]
+        atoms: set[Atom] = set()
+        c = 0
+        for pv in self.pairs:
+            for i, j in pv.table.pairs:
+                atoms.add((relation_name(pv.table.types, int(code[c])), (names[i], names[j])))
+                c += 1
+        for pv in self.pairs:
+            if not self._has_free(pv):
+                continue
+            prim = sorted({i for i, _ in pv.table.pairs})
+            for a in prim:
+                for k in range(1, len(pv.regions) + 1):
+                    if code[c]:
+                        atoms.add((free_name(pv.table.types, k), (names[a],)))
+                    c += 1
+        return frozenset(atoms)
+
+    def abstract(self, poses: np.ndarray, held: np.ndarray) -> tuple[np.ndarray, list[frozenset[Atom]]]:
+        """Steps where the abstract state changes (the first step included) and those states."""
+        code = self.codes(poses, held)
+        change = np.ones(len(code), dtype=bool)
+        change[1:] = np.any(code[1:] != code[:-1], axis=1)
+        steps = np.flatnonzero(change)
+        return steps, [self.decode(code[t]) for t in steps]
+
+    def state(self, poses: np.ndarray, held: np.ndarray) -> frozenset[Atom]:
+        """The abstract state of one world state (``poses`` ``(n, 7)``, ``held`` ``(n,)``)."""
+        return self.decode(self.codes(poses[None], held[None])[0])

@@ -1,0 +1,191 @@
+"""Relative poses between object pairs, as continuous features with symmetries folded out.
+
+For an ordered type pair ``(t1, t2)`` (``t1`` first in :func:`~lamp_pddl.learn.objects.type_order`)
+every ordered object pair ``(a, b)`` gives, at each step, the pose of ``b`` in ``a``'s frame,
+``inv(T_a) * T_b``. It becomes a feature vector::
+
+    [x, y, z, rotation features]
+
+Rotation features have no seam (no Euler angles, no rotation vector near pi):
+
+* ``b`` without symmetry: the first two columns of the rotation matrix (6 numbers);
+* ``b`` symmetric about its axis ``k`` with continuous symmetry (a can): only column ``k``, the
+  direction of that axis in ``a``'s frame (3 numbers); the turn about it is meaningless;
+* ``b`` with an ``n``-fold symmetry: the representative among the ``n`` equivalent rotations
+  closest to identity, then 6 numbers.
+
+If ``a`` itself is symmetric about axis ``k`` (a can seen as the reference), the whole relative
+pose is turned about ``k`` until ``b`` lies at azimuth 0 (continuous), or into the first sector
+of ``2 pi / n`` (discrete): a ring of grasps around a can is then one compact cluster.
+
+Two more per-step facts travel with each feature: the **grasp channel** for gripper pairs
+(0 holds nothing, 1 holds ``b``, 2 holds another body; -1 when ``a`` is not a gripper) and a
+**rest flag** (the pair's relative pose is the same as at the previous or next step): critical
+regions are where bodies dwell relative to each other, not the places a motion sweeps through.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lamp_pddl.geometry import matrix_to_quat, quat_angle, quat_from_axis_angle, quat_multiply, quat_to_matrix, \
+    relative_arrays
+from lamp_pddl.learn.objects import ROBOT, STATIC, LearnerObject
+
+AXES = {"x": 0, "y": 1, "z": 2}
+FOLD_REFERENCE = 0.3
+"""Centre (radians) of the canonical sector of a discrete symmetry. Sector edges then fall at
+odd angles (e.g. 107 deg for a half-turn symmetry), not at 0 or 90 deg where aligned objects sit;
+a sample on an edge would be split between two mirrored clusters."""
+
+
+@dataclass(frozen=True)
+class RestConfig:
+    """A pair is at rest at a step when its relative pose moved less than this to a neighbour step."""
+
+    position: float = 1e-3
+    angle: float = 1e-2
+
+
+def feature_dim(secondary: LearnerObject) -> int:
+    return 6 if secondary.symmetry_axis is None or secondary.symmetry_order else 3
+
+
+def fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Turn relative poses about the primary's symmetry axis into a canonical sector."""
+    if primary.symmetry_axis is None:
+        return pos, quat
+    k = AXES[primary.symmetry_axis]
+    i, j = (k + 1) % 3, (k + 2) % 3
+    azimuth = np.arctan2(pos[..., j], pos[..., i])
+    if primary.symmetry_order:
+        sector = 2 * np.pi / primary.symmetry_order
+        turn = -np.round((azimuth - FOLD_REFERENCE) / sector) * sector
+    else:
+        turn = np.where(np.hypot(pos[..., i], pos[..., j]) > 1e-9, -azimuth, 0.0)
+    axis = np.zeros(3)
+    axis[k] = 1.0
+    q_turn = quat_from_axis_angle(np.broadcast_to(axis, turn.shape + (3,)), turn)
+    r = quat_to_matrix(q_turn)
+    return np.einsum("...ij,...j->...i", r, pos), quat_multiply(q_turn, quat)
+
+
+def rotation_feature(secondary: LearnerObject, quat: np.ndarray) -> np.ndarray:
+    """Seam-free rotation features of ``secondary`` with its symmetry folded out."""
+    r = quat_to_matrix(quat)
+    if secondary.symmetry_axis is None:
+        return np.concatenate([r[..., :, 0], r[..., :, 1]], axis=-1)
+    k = AXES[secondary.symmetry_axis]
+    if not secondary.symmetry_order:
+        return r[..., :, k].copy()
+    n = secondary.symmetry_order
+    axis = np.zeros(3)
+    axis[k] = 1.0
+    ref = quat_to_matrix(quat_from_axis_angle(axis, FOLD_REFERENCE)).T  # the representative nearest Rz(0.3)
+
+    def closeness(m):
+        return np.trace(ref @ m, axis1=-2, axis2=-1)
+
+    best, best_trace = r, closeness(r)
+    for step in range(1, n):
+        rk = r @ quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * step / n))
+        tr = closeness(rk)
+        better = tr > best_trace + 1e-12
+        best = np.where(better[..., None, None], rk, best)
+        best_trace = np.where(better, tr, best_trace)
+    return np.concatenate([best[..., :, 0], best[..., :, 1]], axis=-1)
+
+
+def pair_features(primary: LearnerObject, secondary: LearnerObject, pa, qa, pb, qb) -> np.ndarray:
+    """``(..., 3 + feature rotation dims)`` features of ``b`` relative to ``a`` (vectorised)."""
+    pos, quat = relative_arrays(pa, qa, pb, qb)
+    pos, quat = fold_primary(primary, pos, quat)
+    return np.concatenate([pos, rotation_feature(secondary, quat)], axis=-1)
+
+
+def features_to_pose(secondary: LearnerObject, feats: np.ndarray, rng: np.random.Generator
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """Relative poses (positions, xyzw quaternions) from features; free symmetric turns drawn at random.
+
+    The inverse of :func:`pair_features` up to the folded symmetries, used by samplers.
+    """
+    feats = np.atleast_2d(np.asarray(feats, float))
+    pos = feats[:, :3]
+    if feats.shape[1] == 6:  # continuous symmetry: only the axis direction is known
+        k = AXES[secondary.symmetry_axis]
+        a = feats[:, 3:6] / np.linalg.norm(feats[:, 3:6], axis=1, keepdims=True)
+        helper = np.where(np.abs(a[:, :1]) < 0.9, np.array([[1.0, 0, 0]]), np.array([[0, 1.0, 0]]))
+        u = np.cross(a, helper)
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        v = np.cross(a, u)
+        cols = [None, None, None]
+        cols[k], cols[(k + 1) % 3], cols[(k + 2) % 3] = a, u, v
+        r = np.stack(cols, axis=-1)
+        spin = rng.uniform(-np.pi, np.pi, len(feats))
+        axis = np.zeros((len(feats), 3))
+        axis[:, k] = 1.0
+        r = r @ quat_to_matrix(quat_from_axis_angle(axis, spin))
+    else:
+        c0 = feats[:, 3:6] / np.linalg.norm(feats[:, 3:6], axis=1, keepdims=True)
+        c1 = feats[:, 6:9] - np.sum(feats[:, 6:9] * c0, axis=1, keepdims=True) * c0
+        c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
+        r = np.stack([c0, c1, np.cross(c0, c1)], axis=-1)
+    return pos, matrix_to_quat(r)
+
+
+def unfold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray, rng: np.random.Generator
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Undo :func:`fold_primary` by a random symmetric turn (every turn is equally valid)."""
+    if primary.symmetry_axis is None:
+        return pos, quat
+    k = AXES[primary.symmetry_axis]
+    n = len(pos)
+    if primary.symmetry_order:
+        turn = 2 * np.pi / primary.symmetry_order * rng.integers(0, primary.symmetry_order, n)
+    else:
+        turn = rng.uniform(-np.pi, np.pi, n)
+    axis = np.zeros((n, 3))
+    axis[:, k] = 1.0
+    q_turn = quat_from_axis_angle(axis, turn)
+    return np.einsum("nij,nj->ni", quat_to_matrix(q_turn), pos), quat_multiply(q_turn, quat)
+
+
+def rest_flags(pos: np.ndarray, quat: np.ndarray, cfg: RestConfig = RestConfig(),
+               channel: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Rest flags and dwell starts of one pair along one demo.
+
+    ``rest[t]``: the relative pose at ``t`` equals (within tolerance) the previous or the next
+    step's. ``start[t]``: ``t`` is at rest and begins a dwell (it differs from step ``t - 1`` in
+    pose or grasp channel), so one sample per dwell interval can be kept.
+    """
+    T = len(pos)
+    same = np.zeros(max(T - 1, 0), dtype=bool)
+    if T > 1:
+        dp = np.linalg.norm(np.diff(pos, axis=0), axis=-1)
+        da = quat_angle(quat[1:], quat[:-1])
+        same = (dp <= cfg.position) & (da <= cfg.angle)
+    rest = np.zeros(T, dtype=bool)
+    rest[:-1] |= same
+    rest[1:] |= same
+    cont = same.copy()
+    if channel is not None and T > 1:
+        cont &= channel[1:] == channel[:-1]
+    start = rest.copy()
+    start[1:] &= ~cont
+    return rest, start
+
+
+def grasp_channel(primary_index: int, secondary_index: int, held: np.ndarray) -> np.ndarray:
+    """Channel per step from the held matrix: 0 nothing, 1 this body, 2 another body."""
+    h = held[:, primary_index]
+    return np.where(h < 0, 0, np.where(h == secondary_index, 1, 2)).astype(np.int8)
+
+
+def pair_is_learnable(a: LearnerObject, b: LearnerObject) -> bool:
+    """Pairs of two bodies that can never move relative to each other carry no relation."""
+    return not (a.role == STATIC and b.role == STATIC)
+
+
+def is_gripper(o: LearnerObject, grippers: tuple[str, ...]) -> bool:
+    return o.role == ROBOT and o.name in grippers

@@ -1,0 +1,81 @@
+"""The action inventor on the paper's App. D.1 example (picking up a cup), with its own relations."""
+from lamp_pddl.learn.actions import ActionConfig, Transition, invent_actions, transitions
+
+TYPES = {"table": "table", "cup1": "can", "cup2": "can", "gripper": "gripper", "base": "base"}
+FAMILIES = {n: ("table_can_0", "table_can_1") for n in ("table_can_0", "table_can_1")}
+FAMILIES |= {n: ("can_gripper_0", "can_gripper_1", "can_gripper_2") for n in ("can_gripper_0", "can_gripper_1",
+                                                                               "can_gripper_2")}
+FAMILIES |= {n: ("base_gripper_0", "base_gripper_1") for n in ("base_gripper_0", "base_gripper_1")}
+NONE = {"table_can_0", "can_gripper_0", "base_gripper_0", "base_table_0"}
+ROBOT = {"gripper", "base"}
+STATIC = frozenset({"table"})
+
+
+def _trace(cup: str, other: str):
+    """S1..S4 of the paper's Fig. 6/7 with the other cup standing on the table throughout."""
+    ctx = {("table_can_1", ("table", other)), ("can_gripper_0", (other, "gripper"))}
+    s1 = {("table_can_1", ("table", cup)), ("can_gripper_1", (cup, "gripper")), ("base_gripper_0", ("base", "gripper")),
+          ("base_table_1", ("base", "table"))}
+    s2 = s1 - {("can_gripper_1", (cup, "gripper"))} | {("can_gripper_2", (cup, "gripper"))}
+    s3 = s2 - {("table_can_1", ("table", cup))} | {("table_can_0", ("table", cup))}
+    s4 = s3 - {("base_gripper_0", ("base", "gripper"))} | {("base_gripper_1", ("base", "gripper"))}
+    return [frozenset(s | ctx) for s in (s1, s2, s3, s4)]
+
+
+def _learn():
+    traces = [(0, [0, 1, 2, 3], _trace("cup1", "cup2")), (1, [0, 1, 2, 3], _trace("cup2", "cup1"))]
+    return invent_actions(transitions(traces), TYPES, NONE, ROBOT, FAMILIES, ActionConfig(min_support=2), STATIC)
+
+
+def _by_add(actions):
+    return {a.add_effects: a for a in actions}
+
+
+def test_three_clusters_with_the_papers_effects():
+    acts = _by_add(_learn())
+    assert set(acts) == {(("can_gripper_2", ("can_p1", "gripper_p1")),), (("table_can_0", ("table_p1", "can_p1")),),
+                         (("base_gripper_1", ("base_p1", "gripper_p1")),)}
+    grasp = acts[(("can_gripper_2", ("can_p1", "gripper_p1")),)]
+    # the paper's delete effect plus the pair's other (mutually exclusive) relation
+    assert set(grasp.delete_effects) == {("can_gripper_1", ("can_p1", "gripper_p1")),
+                                         ("can_gripper_0", ("can_p1", "gripper_p1"))}
+    assert all(a.support == 2 for a in acts.values())
+
+
+def _names(atoms):
+    """Atoms with variable names reduced to their type (the paper writes ?table, ?can ...)."""
+    return {(p, tuple(v.split("_")[0] for v in args)) for p, args in atoms}
+
+
+def test_preconditions_are_intersected_and_pruned_as_in_the_paper():
+    acts = _by_add(_learn())
+    c12 = acts[(("can_gripper_2", ("can_p1", "gripper_p1")),)]
+    c23 = acts[(("table_can_0", ("table_p1", "can_p1")),)]
+    c34 = acts[(("base_gripper_1", ("base_p1", "gripper_p1")),)]
+    assert _names(c12.preconditions) == {("table_can_1", ("table", "can")), ("can_gripper_1", ("can", "gripper")),
+                                         ("base_gripper_0", ("base", "gripper"))}  # base_table_1 pruned
+    assert _names(c23.preconditions) == {("table_can_1", ("table", "can")), ("can_gripper_2", ("can", "gripper")),
+                                         ("base_gripper_0", ("base", "gripper")), ("base_table_1", ("base", "table"))}
+    assert _names(c34.preconditions) == {("table_can_0", ("table", "can")), ("can_gripper_2", ("can", "gripper")),
+                                         ("base_gripper_0", ("base", "gripper")), ("base_table_1", ("base", "table"))}
+
+
+def test_parameters_are_the_four_objects_and_context_never_leaks_in():
+    for a in _learn():
+        assert sorted(t for _, t in a.parameters) == ["base", "can", "gripper", "table"]
+        # the other cup (related only by a _0 relation) never becomes a parameter
+        assert len([t for _, t in a.parameters if t == "can"]) == 1
+
+
+def test_lifting_is_independent_of_which_cup_was_picked():
+    a = _learn()
+    b = invent_actions(transitions([(5, [0, 1, 2, 3], _trace("cup2", "cup1")),
+                                    (3, [0, 1, 2, 3], _trace("cup1", "cup2"))]), TYPES, NONE, ROBOT, FAMILIES,
+                       ActionConfig(min_support=2), STATIC)
+    assert a == b
+
+
+def test_one_off_transitions_are_not_actions():
+    odd = [Transition(0, 1, frozenset({("table_can_1", ("table", "cup1"))}),
+                      frozenset({("table_can_0", ("table", "cup1"))}))]
+    assert invent_actions(odd, TYPES, NONE, ROBOT, FAMILIES, ActionConfig(min_support=2), STATIC) == []

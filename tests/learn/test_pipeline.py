@@ -1,0 +1,148 @@
+"""`lamp-pddl learn` end to end: packing demos (real backend), determinism, files, bad input."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from synthetic import write_dataset
+
+from lamp_pddl.cli.main import main
+from lamp_pddl.errors import InputError
+from lamp_pddl.learn.model import load_model
+from lamp_pddl.learn.pipeline import LearnConfig, learn, write_model
+from lamp_pddl.learn.report import render_report
+
+MODEL_FILES = ("domain.pddl", "model.json", "regions.npz")
+
+
+@pytest.fixture(scope="module")
+def packing(tmp_path_factory):
+    from lamp_pddl.demos import DemoConfig, generate_dataset
+
+    root = tmp_path_factory.mktemp("packing") / "ds"
+    generate_dataset(DemoConfig("packing", 40, seed=3, jobs=2), root, quiet=True)
+    return root
+
+
+@pytest.fixture(scope="module")
+def packing_model(packing, tmp_path_factory):
+    out = tmp_path_factory.mktemp("model") / "m"
+    assert main(["learn", str(packing), "-o", str(out), "--quiet"]) == 0
+    return out
+
+
+def test_packing_model_has_the_papers_shape(packing_model):
+    model = load_model(packing_model)
+    names = {n for n, _ in model.predicate_signatures()}
+    # gripper-can: at grasp pose (holding nothing) and holding; can resting on the table / in the box
+    assert {"gripper_can_0", "gripper_can_1", "gripper_can_2", "table_can_0", "table_can_1", "box_can_0",
+            "box_can_1", "free_gripper_can_1", "free_gripper_can_2"} <= names
+    grasp, hold = model.regions[("gripper", "can")]
+    assert (grasp.channel, hold.channel) == (0, 1)
+    assert 4 <= len(model.actions) <= 8
+    report = (packing_model / "report.md").read_text()
+    assert "## Actions" in report and "gripper_can_2" in report
+
+
+def test_domain_parses_with_up_and_with_the_pddl_package(packing_model):
+    import pddl
+    from unified_planning.io import PDDLReader
+
+    up_problem = PDDLReader().parse_problem(str(packing_model / "domain.pddl"))
+    model = load_model(packing_model)
+    assert {a.name for a in up_problem.actions} == {a.name for a in model.actions}
+    dom = pddl.parse_domain(packing_model / "domain.pddl")
+    assert {p.name for p in dom.predicates} == {n for n, _ in model.predicate_signatures()}
+    assert {a.name for a in dom.actions} == {a.name for a in model.actions}
+
+
+def test_load_model_gives_back_an_equal_model(packing, packing_model):
+    model, _ = learn(packing)
+    assert load_model(packing_model) == model
+
+
+def test_same_data_and_seed_give_byte_identical_files_whatever_the_hash_seed(packing, packing_model, tmp_path):
+    out = tmp_path / "again"
+    env = dict(os.environ, PYTHONHASHSEED="12345")
+    subprocess.run([sys.executable, "-m", "lamp_pddl", "learn", str(packing), "-o", str(out), "--quiet"],
+                   check=True, env=env)
+    for name in MODEL_FILES:
+        assert (out / name).read_bytes() == (packing_model / name).read_bytes(), name
+
+
+def test_truncated_demos_create_no_spurious_actions(tmp_path):
+    write_dataset(tmp_path / "clean", n=10)
+    write_dataset(tmp_path / "mixed", n=10, truncated=10)
+    clean, _ = learn(tmp_path / "clean")
+    mixed, stats = learn(tmp_path / "mixed")
+    assert stats["demos"] == 20 and stats["successful"] == 10
+    assert mixed.actions == clean.actions
+    assert len(clean.actions) == 3  # enter region A, leave it, enter region B
+
+
+def test_learning_twice_into_the_same_directory_replaces_it_atomically(tmp_path):
+    write_dataset(tmp_path / "ds", n=6)
+    model, stats = learn(tmp_path / "ds")
+    out = tmp_path / "m"
+    write_model(model, out, render_report(model, stats))
+    write_model(model, out, render_report(model, stats))
+    assert sorted(p.name for p in out.iterdir()) == ["domain.pddl", "model.json", "regions.npz", "report.md"]
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_empty_dataset_is_a_clear_error(tmp_path):
+    write_dataset(tmp_path / "ds", n=0)
+    with pytest.raises(InputError, match="no demos"):
+        learn(tmp_path / "ds")
+
+
+def test_no_successful_demo_is_a_clear_error_and_writes_nothing(tmp_path, capsys):
+    write_dataset(tmp_path / "ds", n=0, truncated=3)
+    assert main(["learn", str(tmp_path / "ds"), "-o", str(tmp_path / "m")]) == 2
+    assert "none of the 3 demos is successful" in capsys.readouterr().err
+    assert not (tmp_path / "m").exists()
+
+
+def test_nan_in_a_demo_names_the_file(tmp_path):
+    ds = write_dataset(tmp_path / "ds", n=3)
+    path = ds.demo_path(1)
+    with np.load(path, allow_pickle=False) as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["poses"][4, 0, 1] = np.nan
+    np.savez(path, **arrays)
+    with pytest.raises(InputError) as err:
+        learn(tmp_path / "ds")
+    assert "00001.npz" in str(err.value) and "poses[4]" in str(err.value)
+
+
+def test_a_body_missing_from_the_manifest_is_a_clear_error(tmp_path):
+    ds = write_dataset(tmp_path / "ds", n=2)
+    manifest = json.loads((tmp_path / "ds" / "manifest.json").read_text())
+    manifest["scene"]["movable"][0]["name"] = "puck9"
+    (tmp_path / "ds" / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(InputError, match="unknown or missing bodies"):
+        learn(tmp_path / "ds")
+    assert ds.demo_ids() == [0, 1]
+
+
+def test_a_corrupt_model_directory_is_a_clear_error(tmp_path):
+    (tmp_path / "m").mkdir()
+    (tmp_path / "m" / "model.json").write_text('{"schema": "lamp_pddl.model/0"}')
+    with pytest.raises(InputError, match="unsupported model schema"):
+        load_model(tmp_path / "m")
+
+
+def test_plot_regions_writes_one_png_per_relation(packing_model, tmp_path):
+    assert main(["plot-regions", str(packing_model), "-o", str(tmp_path / "plots"), "--samples", "50",
+                 "--quiet"]) == 0
+    model = load_model(packing_model)
+    pngs = sorted(p.name for p in (tmp_path / "plots").glob("*.png"))
+    assert len(pngs) == sum(len(r) for r in model.regions.values())
+    assert all((tmp_path / "plots" / p).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
+
+
+def test_max_demos_limits_the_demos_read(packing):
+    _, stats = learn(packing, LearnConfig(max_demos=10))
+    assert stats["demos"] == 10

@@ -1,0 +1,63 @@
+"""Regions from rest samples: known regions are found exactly; symmetry folds a ring into one."""
+import numpy as np
+from synthetic import REGION_A, REGION_B, write_dataset
+
+from lamp_pddl.geometry import quat_from_axis_angle
+from lamp_pddl.learn.objects import MOVABLE, STATIC, LearnerObject
+from lamp_pddl.learn.pipeline import learn
+from lamp_pddl.learn.regions import RegionConfig, learn_regions
+from lamp_pddl.learn.relposes import pair_features
+
+
+def test_two_known_regions_give_exactly_two_relations(tmp_path):
+    write_dataset(tmp_path / "ds", n=12)
+    model, _ = learn(tmp_path / "ds")
+    regions = model.regions[("anchor", "puck")]
+    assert len(regions) == 2
+    centres = sorted(tuple(np.round(r.centroid[:3], 2)) for r in regions)
+    assert centres == sorted([tuple(np.round(REGION_A, 2)), tuple(np.round(REGION_B, 2))])
+    assert all(r.support == 1.0 for r in regions)
+    # regions are numbered by centroid: the x = 0 (+y) region first
+    assert regions[0].centroid[0] < 0.01 < regions[1].centroid[0]
+
+
+def test_classifiers_put_each_region_pose_in_its_own_relation(tmp_path):
+    write_dataset(tmp_path / "ds", n=12)
+    model, _ = learn(tmp_path / "ds")
+    from synthetic import scene
+
+    from lamp_pddl.learn.objects import learner_objects
+    objs = learner_objects(scene(), ())
+    vocab = model.vocabulary(objs, ())
+    poses = np.zeros((3, 2, 7))
+    poses[..., 6] = 1.0
+    poses[0, 1, :3] = REGION_B
+    poses[1, 1, :3] = REGION_A
+    poses[2, 1, :3] = (0.4, 0.2, 0.06)
+    labels = vocab.labels(poses, np.full((3, 2), -1))[0][:, 0]
+    assert list(labels) == [1, 2, 0]
+
+
+def _ring(n: int, rng) -> tuple[np.ndarray, np.ndarray]:
+    """Grasp-like poses on a 10 cm ring around a can, each facing the can's axis."""
+    ang = rng.uniform(-np.pi, np.pi, n)
+    pos = np.stack([0.1 * np.cos(ang), 0.1 * np.sin(ang), np.full(n, 0.05)], axis=1)
+    quat = quat_from_axis_angle(np.tile([0.0, 0, 1], (n, 1)), ang + np.pi)
+    return pos, quat
+
+
+def test_symmetry_folding_keeps_a_ring_shaped_grasp_region_one_relation():
+    rng = np.random.default_rng(0)
+    probe = LearnerObject("probe", "probe", MOVABLE, (0.01, 0.02, 0.03))
+    can = LearnerObject("can1", "can", STATIC, (0.03, 0.03, 0.075), "z", 0)
+    plain = LearnerObject("can1", "can", STATIC, (0.03, 0.03, 0.075))
+    pos, quat = _ring(40, rng)  # 40 demos, each grasping at its own angle
+    zeros, ident = np.zeros((40, 3)), np.tile([0.0, 0, 0, 1], (40, 1))
+    demos, ch = np.arange(40), np.full(40, -1, np.int8)
+    folded = learn_regions(("can", "probe"), can, probe, pair_features(can, probe, zeros, ident, pos, quat),
+                           demos, ch, 40, RegionConfig())
+    assert len(folded) == 1 and folded[0].support == 1.0
+    assert np.sqrt(np.max(np.linalg.eigvalsh(folded[0].covariances[0][:3, :3]))) < 0.01  # one compact cluster
+    unfolded = learn_regions(("can", "probe"), plain, probe, pair_features(plain, probe, zeros, ident, pos, quat),
+                             demos, ch, 40, RegionConfig())
+    assert len(unfolded) != 1 or unfolded[0].support < 1.0  # without folding the ring falls apart
