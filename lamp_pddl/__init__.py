@@ -10,5 +10,13 @@ from lamp_pddl.shapes import Box, Cylinder, Mesh
 
 __version__ = "0.1.0"
 
+
+def load_model(directory):
+    """Load a model directory written by ``lamp-pddl learn`` (see :mod:`lamp_pddl.learn.model`)."""
+    from lamp_pddl.learn.model import load_model as _load
+
+    return _load(directory)
+
+
 __all__ = ["Box", "Cylinder", "FixedObject", "InputError", "LampError", "Mesh", "ObjectSpec", "Pose",
-           "RobotSpec", "Scene", "WorldState", "__version__"]
+           "RobotSpec", "Scene", "WorldState", "__version__", "load_model"]

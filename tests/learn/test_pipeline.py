@@ -61,6 +61,8 @@ def test_domain_parses_with_up_and_with_the_pddl_package(packing_model):
 def test_load_model_gives_back_an_equal_model(packing, packing_model):
     model, _ = learn(packing)
     assert load_model(packing_model) == model
+    import lamp_pddl
+    assert lamp_pddl.load_model(packing_model) == model
 
 
 def test_same_data_and_seed_give_byte_identical_files_whatever_the_hash_seed(packing, packing_model, tmp_path):
