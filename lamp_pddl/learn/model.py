@@ -15,7 +15,6 @@ a directory back into an equal :class:`LearnedModel`.
 from __future__ import annotations
 
 import io
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -23,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from lamp_pddl.errors import InputError
+from lamp_pddl.files import read_mapping
 from lamp_pddl.learn.actions import InventedAction
 from lamp_pddl.learn.objects import LearnerObject
 from lamp_pddl.learn.regions import Region
@@ -137,12 +137,9 @@ def load_model(directory: str | Path) -> LearnedModel:
     path = directory / "model.json"
     if not path.is_file():
         raise InputError("", "no model.json", "point at a directory written by `lamp-pddl learn`", str(directory))
-    try:
-        d = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise InputError("", f"not valid JSON: {exc}", "re-run `lamp-pddl learn`", str(path)) from None
-    if not isinstance(d, dict) or d.get("schema") != MODEL_SCHEMA:
-        raise InputError("schema", f"unsupported model schema {d.get('schema') if isinstance(d, dict) else d!r}",
+    d = read_mapping(path)
+    if d.get("schema") != MODEL_SCHEMA:
+        raise InputError("schema", f"unsupported model schema {d.get('schema')!r}",
                          f"this lamp_pddl reads {MODEL_SCHEMA}; re-run `lamp-pddl learn`", str(path))
     npz = directory / "regions.npz"
     try:

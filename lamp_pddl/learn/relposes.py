@@ -99,7 +99,12 @@ def rotation_feature(secondary: LearnerObject, quat: np.ndarray) -> np.ndarray:
 
 def pair_features(primary: LearnerObject, secondary: LearnerObject, pa, qa, pb, qb) -> np.ndarray:
     """``(..., 3 + feature rotation dims)`` features of ``b`` relative to ``a`` (vectorised)."""
-    pos, quat = relative_arrays(pa, qa, pb, qb)
+    return relative_features(primary, secondary, *relative_arrays(pa, qa, pb, qb))
+
+
+def relative_features(primary: LearnerObject, secondary: LearnerObject, pos: np.ndarray, quat: np.ndarray
+                      ) -> np.ndarray:
+    """Features of relative poses already computed (``inv(T_a) * T_b`` positions and quaternions)."""
     pos, quat = fold_primary(primary, pos, quat)
     return np.concatenate([pos, rotation_feature(secondary, quat)], axis=-1)
 

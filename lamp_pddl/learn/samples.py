@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lamp_pddl.learn.objects import STATIC, LearnerObject, held_matrix, trajectory_poses, type_order
-from lamp_pddl.learn.relposes import (RestConfig, grasp_channel, is_gripper, pair_features, pair_is_learnable,
+from lamp_pddl.learn.relposes import (RestConfig, grasp_channel, is_gripper, pair_is_learnable, relative_features,
                                       rest_flags)
 from lamp_pddl.geometry import relative_arrays
 
@@ -104,13 +104,18 @@ def nearest_static_mask(objects: tuple[LearnerObject, ...], table: PairTable, po
     return mask
 
 
-def demo_pair_features(objects, table: PairTable, poses: np.ndarray, held: np.ndarray
-                       ) -> tuple[np.ndarray, np.ndarray]:
-    """``(steps, pairs, d)`` features and ``(steps, pairs)`` channels of one demo for one table."""
+def relative_poses(table: PairTable, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(steps, pairs, 3)`` positions and ``(steps, pairs, 4)`` quaternions of each pair's secondary."""
     ia = np.array([i for i, _ in table.pairs])
     ib = np.array([j for _, j in table.pairs])
+    return relative_arrays(poses[:, ia, :3], poses[:, ia, 3:], poses[:, ib, :3], poses[:, ib, 3:])
+
+
+def demo_pair_features(objects, table: PairTable, poses: np.ndarray, held: np.ndarray,
+                       relative: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """``(steps, pairs, d)`` features and ``(steps, pairs)`` channels of one demo for one table."""
     a, b = objects[table.pairs[0][0]], objects[table.pairs[0][1]]
-    feats = pair_features(a, b, poses[:, ia, :3], poses[:, ia, 3:], poses[:, ib, :3], poses[:, ib, 3:])
+    feats = relative_features(a, b, *(relative if relative is not None else relative_poses(table, poses)))
     if table.has_channel:
         ch = np.stack([grasp_channel(i, j, held) for i, j in table.pairs], axis=1)
     else:
@@ -126,12 +131,12 @@ def collect(objects: tuple[LearnerObject, ...], tables: tuple[PairTable, ...], s
         poses = trajectory_poses(objects, scene, traj)
         held = held_matrix(objects, traj)
         for table in tables:
-            feats, ch = demo_pair_features(objects, table, poses, held)
+            rel_pos, rel_quat = relative_poses(table, poses)
+            feats, ch = demo_pair_features(objects, table, poses, held, (rel_pos, rel_quat))
             valid = nearest_static_mask(objects, table, poses)
-            for k, (i, j) in enumerate(table.pairs):
-                pos, quat = relative_arrays(poses[:, i, :3], poses[:, i, 3:], poses[:, j, :3], poses[:, j, 3:])
+            for k in range(len(table.pairs)):
                 chk = ch[:, k]
-                _, start = rest_flags(pos, quat, rest, chk)
+                _, start = rest_flags(rel_pos[:, k], rel_quat[:, k], rest, chk)
                 start &= valid[:, k]
                 if not start.any():
                     continue

@@ -14,19 +14,8 @@ from lamp_pddl.pddl import Domain, LiftedOperator, Object, Predicate, Problem, T
 from lamp_pddl.pddl.up_bridge import (from_up, plan_from_up, plan_to_up, read_pddl, to_up, write_domain_pddl,
                                       write_problem_pddl)
 
-GRIPPER, CAN, SURFACE = Type("gripper"), Type("can"), Type("surface")
-HOLDING, ON, EMPTY = Predicate("holding", (GRIPPER, CAN)), Predicate("on", (CAN, SURFACE)), \
-    Predicate("hand-empty", (GRIPPER,))
-G, C, S, FROM, TO = (Variable("g", GRIPPER), Variable("c", CAN), Variable("s", SURFACE), Variable("from", SURFACE),
-                     Variable("to", SURFACE))
-PICK = LiftedOperator("pick", (G, C, S), {EMPTY(G), ON(C, S)}, {HOLDING(G, C)}, {EMPTY(G), ON(C, S)})
-MOVE = LiftedOperator("move", (G, C, FROM, TO), {EMPTY(G), ON(C, FROM)}, {ON(C, TO)}, {ON(C, FROM)},
-                      negative_preconditions={ON(C, TO)})
-DOMAIN = Domain("cans", (GRIPPER, CAN, SURFACE), (HOLDING, ON, EMPTY), (PICK, MOVE))
-G1, C1, C2, S1, S2 = (Object("g1", GRIPPER), Object("c1", CAN), Object("c2", CAN), Object("s1", SURFACE),
-                      Object("s2", SURFACE))
-PROBLEM = Problem("two-cans", DOMAIN, (G1, C1, C2, S1, S2), {EMPTY(G1), ON(C1, S1), ON(C2, S1)},
-                  {HOLDING(G1, C1), ON(C2, S2)})
+from cans import (C, C1, C2, CAN, DOMAIN, EMPTY, FROM, G, G1, GRIPPER, HOLDING, MOVE, ON, PICK,  # noqa: E402,F401
+                  PROBLEM, S, S1, S2, SURFACE, TO)
 
 # a type hierarchy, a constant, and one variable name used with two types (PDDLWriter renames one)
 THING, CUP, MUG = Type("thing"), Type("cup", "thing"), Type("mug", "cup")
