@@ -22,8 +22,10 @@ CAN_R, CAN_H = 0.0325, 0.15
 CAVITY, WALL, WALL_H = 0.15, 0.01, 0.1
 TABLE_CENTRE, TABLE_SIZE = (0.55, 0.0), 0.9
 BOX_CENTRE = (0.55, -0.25)
-GRASP_DEPTH = 0.03
-"""The tool point sits this far below the can's top: fingertips grip the upper rim."""
+GRASP_DEPTH = 0.015
+"""The tool point sits this far below the can's top: fingertips grip the upper rim. Shallow
+enough (1.5 cm) that the test robot's (Panda) hand clears the can at the demonstrated grasp:
+at 3 cm its palm collides, and cross-robot transfer would fail at the first grasp."""
 MAX_CANS = 4
 PANDA_REACH = 0.72
 """Cans start within this distance (m) of the Panda's base, so test tasks are reachable."""
@@ -121,6 +123,15 @@ class PackingDomain:
     def test_task(self, n_cans: int, layout: int) -> Task:
         if not 1 <= n_cans <= MAX_CANS:
             raise ValueError(f"the box holds 1 to {MAX_CANS} cans, not {n_cans}")
+        return self._pack_task(n_cans, layout)
+
+    def impossible_task(self, n_cans: int = MAX_CANS + 1) -> Task:
+        """More cans than the box holds (not a test task): a solver must give up, not loop."""
+        if n_cans <= MAX_CANS:
+            raise ValueError(f"{n_cans} cans fit; an impossible task needs more than {MAX_CANS}")
+        return self._pack_task(n_cans, 0)
+
+    def _pack_task(self, n_cans: int, layout: int) -> Task:
         scene = _scene(n_cans, self.test_robot)
         init = _initial(scene, np.random.default_rng([n_cans, layout]), PANDA_HOME)
         region, size = cavity_region()

@@ -188,9 +188,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_inspect)
 
-    from lamp_pddl.cli.learn_cmds import add_commands
+    from lamp_pddl.cli import learn_cmds, solve_cmds
 
-    add_commands(sub)
+    learn_cmds.add_commands(sub)
+    solve_cmds.add_commands(sub)
     return parser
 
 

@@ -47,7 +47,9 @@ class RegionConfig:
     locality_margin: float = 0.03
     """A region of two bodies must lie within their bounding radii plus this (robot parts excepted)."""
     max_mixture_components: int = 4
-    reg_covar: float = 1e-5
+    reg_covar: float = 1e-7
+    """Variance floor in feature units: 0.3 mm in position, so a sampled placement rests within
+    the support tolerance instead of floating or sinking by a few millimetres."""
     membership_quantile: float = 0.01
     membership_slack: float = 3.0
     max_fit_samples: int = 4000

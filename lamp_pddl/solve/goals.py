@@ -1,0 +1,132 @@
+"""Goal transcription: a task's geometric goal -> atoms of the learned vocabulary (paper Sec. 4).
+
+* **Structure** (Keva, Jenga): objects of each slot type are assigned to the slots in name order
+  (a naming, not an ordering: the planner decides what is built when); the goal is every region
+  relation that holds in that goal configuration among goal objects and their reference bodies
+  (markers, scenery, each other).
+* **Regions** (Packing, Cafe): for "object on/inside body S" the learned region of the pair
+  ``(type(S), type(object))`` whose samples, placed on S, fall in the named region most often is
+  the goal relation; refinement later draws the actual pose from that region.
+* **World poses** (Dinner): the goal configuration puts each object at its target; the goal is
+  the relations it has with the goal-location markers placed there (``loc_glass_1``...).
+
+Robot parts appear in goals only to say the robot has let go: every goal object must be in
+the ``_0`` relation with every gripper (released and left, as at the end of every successful
+demonstration); a geometric goal is met by objects at rest, not by objects still in hand. A
+goal with nothing the vocabulary can express raises :class:`GoalTranscriptionError`.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from lamp_pddl.errors import LampError
+from lamp_pddl.geometry import Pose
+from lamp_pddl.learn.objects import ROBOT
+from lamp_pddl.learn.relations import Atom, relation_name
+from lamp_pddl.learn.relposes import features_to_pose
+from lamp_pddl.scene import WorldState
+from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.task import PoseGoal, RegionGoal, StructureGoal, Task
+
+
+class GoalTranscriptionError(LampError):
+    """The learned vocabulary cannot express (part of) the task's goal."""
+
+
+def _region_atoms(view: TaskView, state: WorldState, links, goal_objects: set[str]) -> frozenset[Atom]:
+    robot = {o.name for o in view.objects if o.role == ROBOT}
+    out = set()
+    for p, args in view.abstract(state, links):
+        if p.startswith("free_") or p.endswith("_0") or set(args) & robot:
+            continue
+        if set(args) & goal_objects:
+            out.add((p, args))
+    return frozenset(out)
+
+
+def goal_configuration(task: Task) -> tuple[WorldState, set[str]]:
+    """The initial state with every goal object at its goal pose (structure and pose goals)."""
+    goal = task.goal
+    poses = dict(task.initial.poses)
+    if isinstance(goal, StructureGoal):
+        by_type: dict[str, list[str]] = {}
+        for m in task.scene.movable:
+            by_type.setdefault(m.type, []).append(m.name)
+        used: set[str] = set()
+        for t, world in goal.world_slots():
+            free = [n for n in sorted(by_type.get(t, [])) if n not in used]
+            if not free:
+                raise GoalTranscriptionError(f"the structure needs more objects of type {t!r} than the scene has")
+            used.add(free[0])
+            poses[free[0]] = world
+        return WorldState(poses, task.initial.joints, {g: None for g in task.initial.held}), used
+    if isinstance(goal, PoseGoal):
+        for name, pose in goal.targets:
+            poses[name] = pose
+        return WorldState(poses, task.initial.joints, {g: None for g in task.initial.held}), \
+            {n for n, _ in goal.targets}
+    raise TypeError(goal)
+
+
+def transcribe(view: TaskView, task: Task, links: dict[str, Pose], rng: np.random.Generator,
+               n_samples: int = 200) -> frozenset[Atom]:
+    atoms = _transcribe(view, task, links, rng, n_samples)
+    goal_objects = {a for _, args in atoms for a in args if view.objects[view.index(a)].role != ROBOT
+                    and a in task.initial.poses}
+    released = set()
+    for g in view.grippers:
+        if g not in view.vocabulary.index:
+            continue
+        tg = view.objects[view.index(g)].type
+        for o in sorted(goal_objects):
+            types = (tg, view.objects[view.index(o)].type)
+            if types in view.model.regions:
+                released.add((relation_name(types, 0), (g, o)))
+    return frozenset(atoms | released)
+
+
+def _transcribe(view: TaskView, task: Task, links: dict[str, Pose], rng: np.random.Generator,
+                n_samples: int) -> frozenset[Atom]:
+    goal = task.goal
+    if isinstance(goal, (StructureGoal, PoseGoal)):
+        state, objs = goal_configuration(task)
+        atoms = _region_atoms(view, state, links, objs)
+        if not atoms:
+            raise GoalTranscriptionError("no learned relation holds in the goal configuration")
+        return atoms
+    if isinstance(goal, RegionGoal):
+        return _transcribe_regions(view, task, goal, rng, n_samples)
+    raise GoalTranscriptionError(f"unsupported goal kind {type(goal).__name__}")
+
+
+def _transcribe_regions(view: TaskView, task: Task, goal: RegionGoal, rng, n_samples: int) -> frozenset[Atom]:
+    inside = {o: (p, np.array(s)) for o, p, s in goal.inside}
+    atoms = set()
+    targets = list(goal.on) + [(o, None) for o in inside if o not in dict(goal.on)]
+    for obj, support in targets:
+        if support is None:
+            raise GoalTranscriptionError(f"{obj}: an 'inside' goal needs a supporting body ('on') to relate to")
+        ta, tb = task.scene.body(support).type, task.scene.body(obj).type
+        regions = view.model.regions.get((ta, tb), ())
+        spec = view.objects[view.index(obj)]
+        support_pose = task.scene.fixed_pose(support) if support in {f.name for f in task.scene.fixed} \
+            else task.initial.poses[support]
+        best, best_score = 0, 0.0
+        for k, region in enumerate(regions, start=1):
+            if region.channel != -1:
+                continue
+            pos, quat = features_to_pose(spec, region.sample(n_samples, rng), rng)
+            world = np.array([(support_pose @ Pose.normalized(p, q)).position for p, q in zip(pos, quat)])
+            ok = np.ones(len(world), dtype=bool)
+            if obj in inside:
+                centre, size = inside[obj]
+                local = np.array([centre.inverse().transform_points(w[None])[0] for w in world])
+                ok &= np.all(np.abs(local) <= size / 2, axis=1)
+            score = float(ok.mean())
+            if score > best_score:
+                best, best_score = k, score
+        if not best:
+            raise GoalTranscriptionError(f"no learned {ta}-{tb} region puts {obj} where the goal asks "
+                                         f"(on {support}{', inside the goal region' if obj in inside else ''})")
+        atoms.add((relation_name((ta, tb), best), (support, obj)))
+    return frozenset(atoms)

@@ -1,0 +1,161 @@
+"""Task-plan generators: a typed PDDL problem in, a stream of plans out (best first).
+
+Every generator implements :class:`PlanGenerator`: ``plans(domain, problem, k, timeout)`` yields
+up to ``k`` distinct plans as lists of :class:`~lamp_pddl.pddl.structs.GroundOperator`. They are
+registered by name in :data:`PLANNERS` (lazy imports, plus the ``lamp_pddl.planners`` entry-point
+group), so a user's own planner plugs in without touching lamp_pddl.
+
+* ``kstar``: K* top-k planning (``kstar-planner``, built on Fast Downward), run as a child
+  process in its own session with a hard timeout that kills the whole process group.
+* ``oneshot``: any unified-planning oneshot engine (Fast Downward by default, with
+  ``fast_downward_search_time_limit`` as well as UP's timeout); one plan per call, then a
+  forbid-iterative loop: each found plan is excluded by an extra goal-reachability condition.
+"""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Iterator, Protocol, runtime_checkable
+
+from lamp_pddl.errors import LampError
+from lamp_pddl.registry import Registry
+
+
+class PlannerTimeout(LampError):
+    """The task planner ran out of time before finding (more) plans."""
+
+
+@runtime_checkable
+class PlanGenerator(Protocol):
+    name: str
+
+    def plans(self, domain, problem, k: int, timeout: float) -> Iterator[list]:
+        """Up to ``k`` distinct plans, best first; stops silently when there are no more."""
+
+
+def _write(domain, problem, folder: Path) -> tuple[Path, Path]:
+    from lamp_pddl.pddl.up_bridge import write_domain_pddl, write_problem_pddl
+
+    return write_domain_pddl(domain, folder / "domain.pddl"), write_problem_pddl(domain, problem,
+                                                                                 folder / "problem.pddl")
+
+
+def parse_plan_lines(lines: list[str], domain, problem) -> list:
+    """``["(a1 g c1 t)", "a2 g c1 t"...]`` -> ground operators of ``domain``."""
+    objs = {o.name: o for o in problem.all_objects}
+    out = []
+    for line in lines:
+        words = line.strip().strip("()").split()
+        if not words:
+            continue
+        op = domain.operator_named(words[0].lower())
+        out.append(op.ground([objs[w.lower()] for w in words[1:]], domain.types))
+    return out
+
+
+def run_killable(cmd: list[str], timeout: float, cwd: str | None = None) -> tuple[int | None, str, str]:
+    """Run ``cmd`` (an argument list) in its own session; on timeout kill its whole process group."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=cwd, start_new_session=True)
+    try:
+        out, err = proc.communicate(timeout=timeout)
+        return proc.returncode, out.decode(errors="replace"), err.decode(errors="replace")
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, err = proc.communicate()
+        return None, out.decode(errors="replace"), err.decode(errors="replace")
+
+
+class KStarPlanner:
+    """Top-k plans from K* (``kstar-planner``), heuristic configurable (default lmcut)."""
+
+    name = "kstar"
+
+    def __init__(self, heuristic: str = "lmcut(transform=undo_to_origin())"):
+        self.heuristic = heuristic
+
+    def plans(self, domain, problem, k: int, timeout: float) -> Iterator[list]:
+        import kstar_planner
+        from kstar_planner.planners import default_build_args
+
+        with tempfile.TemporaryDirectory(prefix="lamp_kstar_") as tmp:
+            d, p = _write(domain, problem, Path(tmp))
+            result = Path(tmp) / "plans.json"
+            limit = max(1, int(timeout))
+            cmd = [sys.executable, "-B", "-m", "kstar_planner.driver.main", *default_build_args,
+                   "--overall-time-limit", f"{limit}s", str(d), str(p),
+                   "--search", f"kstar({self.heuristic}, k={k}, max_time={limit}, find_unordered_plans=false, "
+                               f"dump_plan_files=false, json_file_to_dump={result})"]
+            del kstar_planner
+            code, out, err = run_killable(cmd, timeout + 5, cwd=tmp)
+            if code is None and not result.is_file():
+                raise PlannerTimeout(f"K* found no plan within {timeout:.0f} s")
+            if not result.is_file() or result.stat().st_size == 0:
+                return
+            plans = json.loads(result.read_text())["plans"]
+        for plan in plans:
+            yield parse_plan_lines(plan["actions"], domain, problem)
+
+
+class OneshotPlanner:
+    """Any unified-planning oneshot engine; further plans by forbidding the ones found."""
+
+    name = "oneshot"
+
+    def __init__(self, engine: str = "fast-downward"):
+        self.engine = engine
+
+    def _solve(self, up_problem, timeout: float):
+        from unified_planning.engines import PlanGenerationResultStatus as S
+        from unified_planning.shortcuts import OneshotPlanner as UPOneshot
+
+        params = {}
+        if self.engine == "fast-downward":
+            params = {"fast_downward_search_time_limit": f"{max(1, int(timeout))}s",
+                      "fast_downward_translate_options": ["--invariant-generation-max-candidates", "0"]}
+        with UPOneshot(name=self.engine, params=params) as planner:
+            res = planner.solve(up_problem, timeout=timeout)
+        if res.status in (S.SOLVED_SATISFICING, S.SOLVED_OPTIMALLY):
+            return res.plan
+        if res.status == S.TIMEOUT:
+            raise PlannerTimeout(f"{self.engine} found no plan within {timeout:.0f} s")
+        return None
+
+    def plans(self, domain, problem, k: int, timeout: float) -> Iterator[list]:
+        from lamp_pddl.pddl.up_bridge import plan_from_up, to_up
+        from lamp_pddl.solve.forbid import forbid_plans
+
+        deadline = time.monotonic() + timeout
+        found: list[list] = []
+        while len(found) < k:
+            left = deadline - time.monotonic()
+            if left <= 0.5:
+                if not found:
+                    raise PlannerTimeout(f"{self.engine} found no plan within {timeout:.0f} s")
+                return
+            up_problem = to_up(domain, problem) if not found else forbid_plans(domain, problem, found)
+            plan = self._solve(up_problem, left)
+            if plan is None:
+                return
+            ops = plan_from_up(plan, domain, problem) if not found else _strip(plan, domain, problem)
+            if ops in found:
+                return
+            found.append(ops)
+            yield ops
+
+
+def _strip(plan, domain, problem) -> list:
+    """Map a plan of the forbidding compilation back to the original operators (by name)."""
+    lines = [f"({a.action.name} {' '.join(str(p) for p in a.actual_parameters)})" for a in plan.actions]
+    return parse_plan_lines(lines, domain, problem)
+
+
+PLANNERS = Registry("lamp_pddl.planners", {
+    "kstar": "lamp_pddl.solve.planners:KStarPlanner",
+    "oneshot": "lamp_pddl.solve.planners:OneshotPlanner",
+}, "plan generator")

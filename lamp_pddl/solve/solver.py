@@ -1,0 +1,171 @@
+"""The planner: abstraction -> top-k task plans (with relaxation) -> refinement -> validation.
+
+One :class:`Solver` takes its parts by injection (in the spirit of bilevel planning's
+SESAME): a :class:`~lamp_pddl.solve.planners.PlanGenerator`, a backend (by registry name) and a
+:class:`~lamp_pddl.solve.refine.RefineConfig`. ``solve`` never raises for a task it cannot solve:
+it returns a :class:`SolveResult` whose ``status`` is ``solved``, ``unsolvable``, ``timeout`` or
+``refinement_failed``, with the metrics as data.
+
+**Predicate-abstraction relaxation** (paper App. F): when the learned model admits no plan,
+precondition atoms are dropped predicate by predicate, least supported by the demonstrations
+first (a relation seen in few demos is the least trustworthy constraint), and the relaxed model
+is planned again; refinement rejects what is geometrically infeasible.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from lamp_pddl.dataset import Trajectory
+from lamp_pddl.registry import BACKENDS
+from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.goals import transcribe
+from lamp_pddl.solve.planners import PlannerTimeout
+from lamp_pddl.solve.refine import RefineConfig, Refiner
+
+
+@dataclass(frozen=True)
+class SolveConfig:
+    k: int = 20
+    timeout: float = 120.0
+    seed: int = 0
+    max_relaxations: int = 6
+    refine: RefineConfig = field(default_factory=RefineConfig)
+
+
+@dataclass
+class SolveResult:
+    status: str
+    n_objects: int
+    plan: list = field(default_factory=list)
+    plans_tried: int = 0
+    samples: int = 0
+    relaxed: tuple[str, ...] = ()
+    times: dict[str, float] = field(default_factory=dict)
+    trajectory: Trajectory | None = None
+    problem: Any = None
+    domain: Any = None
+    validation: dict[str, Any] | None = None
+    detail: str = ""
+
+    def to_json(self) -> dict[str, Any]:
+        return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
+                "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
+                "plans_tried": self.plans_tried, "samples": self.samples, "relaxed_predicates": list(self.relaxed),
+                "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
+                "detail": self.detail}
+
+
+def relax(domain, drop: set[str]):
+    """``domain`` with every precondition atom of the predicates in ``drop`` removed."""
+    from lamp_pddl.pddl.structs import Domain, LiftedOperator
+
+    ops = [LiftedOperator(op.name, op.parameters, frozenset(a for a in op.preconditions if a.predicate.name not in drop),
+                          op.add_effects, op.delete_effects, op.negative_preconditions, op.distinct_parameters)
+           for op in domain.operators]
+    return Domain(domain.name, domain.types, domain.predicates, tuple(ops), domain.constants)
+
+
+def relaxation_order(model, domain) -> list[str]:
+    """Precondition predicates, least supported by the demos first (free relations last)."""
+    support = model.relation_support()
+    used = sorted({a.predicate.name for op in domain.operators for a in op.preconditions})
+    return sorted(used, key=lambda p: (p.startswith("free_"), support.get(p, 1.0), p))
+
+
+class Solver:
+    def __init__(self, model, planner, backend: str = "pinocchio", config: SolveConfig = SolveConfig()):
+        self.model = model
+        self.planner = planner
+        self.backend_name = backend
+        self.config = config
+
+    def solve(self, task) -> SolveResult:
+        cfg = self.config
+        t0 = time.monotonic()
+        deadline = t0 + cfg.timeout
+        times = {"abstraction": 0.0, "task_planning": 0.0, "refinement": 0.0}
+        backend = BACKENDS.get(self.backend_name)()
+        backend.load(task.scene)
+        backend.set_state(task.initial)
+        n_objects = len([m for m in task.scene.movable if type(m.shape).__name__ != "Marker"])
+        view = TaskView.create(self.model, task.scene, tuple(backend.link_frames), tuple(backend.grippers))
+        links = backend.forward_kinematics(np.array(task.initial.joints))
+        init = view.abstract(task.initial, links)
+        goal = transcribe(view, task, links, np.random.default_rng(cfg.seed))
+        domain, problem = view.problem(task.name.replace(" ", "_") or "task", init, goal)
+        times["abstraction"] = time.monotonic() - t0
+        result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem)
+        refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
+                                                          "seed": cfg.seed}))
+        order = relaxation_order(self.model, domain)
+        dropped: list[str] = []
+        while True:
+            planning_domain = relax(domain, set(dropped)) if dropped else domain
+            found_any = False
+            t = time.monotonic()
+            try:
+                for plan in self.planner.plans(planning_domain, _rebind(problem, planning_domain), cfg.k,
+                                               max(1.0, deadline - time.monotonic())):
+                    times["task_planning"] += time.monotonic() - t
+                    found_any = True
+                    result.plans_tried += 1
+                    t = time.monotonic()
+                    segments = refiner.refine(plan, task.initial)
+                    times["refinement"] += time.monotonic() - t
+                    result.samples = refiner.stats.samples
+                    if segments is not None:
+                        return self._finish(result, plan, segments, backend, task, dropped, t0)
+                    if time.monotonic() > deadline:
+                        return self._end(result, "timeout", dropped, t0, refiner)
+                    t = time.monotonic()
+                times["task_planning"] += time.monotonic() - t
+            except PlannerTimeout as exc:
+                times["task_planning"] += time.monotonic() - t
+                result.detail = str(exc)
+                return self._end(result, "timeout", dropped, t0, refiner)
+            if found_any:
+                return self._end(result, "refinement_failed", dropped, t0, refiner)
+            if len(dropped) >= min(cfg.max_relaxations, len(order)) or time.monotonic() > deadline:
+                return self._end(result, "unsolvable" if time.monotonic() <= deadline else "timeout", dropped, t0,
+                                 refiner)
+            dropped.append(order[len(dropped)])
+
+    def _end(self, result: SolveResult, status: str, dropped, t0, refiner) -> SolveResult:
+        result.status = status
+        result.relaxed = tuple(dropped)
+        result.samples = refiner.stats.samples
+        result.times["total"] = time.monotonic() - t0
+        if not result.detail and refiner.stats.failures:
+            result.detail = "refinement failures: " + ", ".join(f"{k} x{v}" for k, v in
+                                                                sorted(refiner.stats.failures.items()))
+        return result
+
+    def _finish(self, result, plan, segments, backend, task, dropped, t0) -> SolveResult:
+        from lamp_pddl.validate import validate_trajectory
+
+        states = [task.initial] + [s for seg in segments for s in seg.states]
+        links = [backend.forward_kinematics(np.array(task.initial.joints))] + [lk for seg in segments
+                                                                               for lk in seg.links]
+        traj = Trajectory.from_states(states, links, True, {"plan": [op.pddl() for op in plan]})
+        result.trajectory = traj
+        result.plan = plan
+        backend.set_state(task.initial)
+        check = validate_trajectory(backend, traj, task=task)
+        result.validation = check.to_dict()
+        result.status = "solved" if check.valid else "refinement_failed"
+        if not check.valid:
+            result.detail = f"refined trajectory invalid at step {check.step} [{check.check}] {check.reason}"
+        result.relaxed = tuple(dropped)
+        result.times["total"] = time.monotonic() - t0
+        return result
+
+
+def _rebind(problem, domain):
+    """``problem`` re-attached to a (relaxed) domain with the same predicates and types."""
+    from lamp_pddl.pddl.structs import Problem
+
+    return Problem(problem.name, domain, problem.objects, problem.init, problem.goal)

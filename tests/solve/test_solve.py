@@ -1,0 +1,69 @@
+"""Solving unseen, larger packing tasks with a model learned from one-can demos (real FD, Pinocchio, OMPL)."""
+import json
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from lamp_pddl.cli.main import main
+from lamp_pddl.domains import get_domain
+from lamp_pddl.learn.model import load_model
+from lamp_pddl.registry import create_backend
+from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.goals import transcribe
+from lamp_pddl.solve.run import solve_task
+
+PACKING = get_domain("packing")
+
+
+@pytest.fixture(scope="module")
+def model_dir(tmp_path_factory):
+    from lamp_pddl.demos import DemoConfig, generate_dataset
+
+    root = tmp_path_factory.mktemp("solve")
+    generate_dataset(DemoConfig("packing", 40, seed=0, jobs=2), root / "demos", quiet=True)
+    assert main(["learn", str(root / "demos"), "-o", str(root / "model"), "--quiet"]) == 0
+    return root / "model"
+
+
+def test_region_goal_is_the_box_relation_plus_letting_go(model_dir):
+    model = load_model(model_dir)
+    task = PACKING.test_task(2, 0)
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    goal = transcribe(view, task, b.forward_kinematics(np.array(task.initial.joints)), np.random.default_rng(0))
+    box = [a for a in goal if a[0].startswith("box_can_")]
+    assert sorted(args for _, args in box) == [("box1", "can1"), ("box1", "can2")]
+    assert ("gripper_can_0", ("gripper", "can1")) in goal and ("gripper_can_0", ("gripper", "can2")) in goal
+
+
+def test_two_cans_solved_and_the_written_trajectory_passes_the_validator(model_dir, tmp_path):
+    task = PACKING.test_task(2, 1)
+    task_file = task.save(tmp_path / "task.yaml")
+    out = tmp_path / "out"
+    assert main(["solve", str(model_dir), str(task_file), "-o", str(out), "--timeout", "120"]) == 0
+    result = json.loads((out / "result.json").read_text())
+    assert result["status"] == "solved" and result["n_objects"] == 2
+    assert result["plan_length"] == len((out / "plan.txt").read_text().splitlines()) >= 8
+    assert set(result["times"]) == {"abstraction", "task_planning", "refinement", "total"}
+    assert (out / "problem.pddl").read_text().startswith("(define (problem")
+    # an independent check of the files, through the CLI
+    assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
+
+
+def _downward_processes() -> list[str]:
+    out = subprocess.run(["ps", "-eo", "pid,args"], capture_output=True, text=True).stdout
+    return [line for line in out.splitlines() if "downward" in line and "ps -eo" not in line]
+
+
+def test_five_cans_into_the_four_can_box_give_up_within_the_timeout(model_dir, tmp_path):
+    before = _downward_processes()
+    task = PACKING.impossible_task(5)
+    t0 = time.monotonic()
+    r = solve_task(load_model(model_dir), task, tmp_path / "out", k=3, timeout=90)
+    assert time.monotonic() - t0 < 90 + 15
+    assert r.status in ("unsolvable", "refinement_failed")
+    assert r.status != "solved" and not (tmp_path / "out" / "trajectory.npz").exists()
+    assert _downward_processes() == before
