@@ -42,7 +42,15 @@ class RefineConfig:
     """Budget for one plan: this many tries per plan step in total, backtracking included."""
     candidates: int = 32
     """Region samples drawn per try; the one leaving the most room is tried first."""
-    motion_timeout: float = 5.0
+    placements: int = 16
+    """Best-ranked placements tried per sample round (each in ``spins`` turns if symmetric)."""
+    spins: int = 12
+    ik_restarts: int = 4
+    """IK restarts per candidate pose: many candidates are tried, so each gets a short search."""
+    motion_timeout: float = 3.0
+    motion_attempts: int = 1
+    """One short OMPL attempt per candidate: another sampled pose is usually cheaper than a
+    hard query (the refiner has many candidates; a demonstrator has one target)."""
     deadline: float | None = None
     """``time.monotonic()`` after which refinement gives up (set by the solver)."""
     seed: int = 0
@@ -74,8 +82,9 @@ class Refiner:
         self.gripper = backend.grippers[0]
 
     # ------------------------------------------------------------------ search
-    def refine(self, plan: list, start: WorldState) -> list[Segment] | None:
-        """Segments (one per step) realising ``plan`` from ``start``, or None."""
+    def refine(self, plan: list, start: WorldState, deadline: float | None = None) -> list[Segment] | None:
+        """Segments (one per step) realising ``plan`` from ``start``, or None (also at ``deadline``)."""
+        self._deadline = deadline if deadline is not None else self.cfg.deadline
         n = len(plan)
         states = [start]
         segments: list[Segment] = []
@@ -106,7 +115,8 @@ class Refiner:
         return segments
 
     def _out_of_time(self) -> bool:
-        return self.cfg.deadline is not None and time.monotonic() > self.cfg.deadline
+        deadline = getattr(self, "_deadline", self.cfg.deadline)
+        return deadline is not None and time.monotonic() > deadline
 
     def _links(self, state: WorldState) -> dict[str, Pose]:
         return self.backend.forward_kinematics(np.array(state.joints))
@@ -132,7 +142,9 @@ class Refiner:
             else:
                 seg = None
                 for pose in target:
-                    seg = self._move(pose)
+                    if self._out_of_time():
+                        return None
+                    seg = self._drive(pose) if kind == "drive" else self._move(pose)
                     if seg is not None and self.accepted(step, seg.states[-1]):
                         return seg
                     self.backend.set_state(state)
@@ -151,12 +163,47 @@ class Refiner:
         return Segment([s], [self._links(s)])
 
     def _move(self, gripper_pose: Pose) -> Segment | None:
+        """The gripper to ``gripper_pose`` with the arm only (a mobile base stays where it is)."""
         b = self.backend
         q0 = np.array(b.get_state().joints)
         seed = int(self.rng.integers(0, 2**31 - 1))
+        arm = tuple(b.arm_joints)
         try:
-            q = b.inverse_kinematics(self.gripper, gripper_pose, q_seed=q0, config=IKConfig(seed=seed))
-            path = b.plan_motion(q, config=MotionConfig(seed=seed, timeout=self.cfg.motion_timeout))
+            q = b.inverse_kinematics(self.gripper, gripper_pose, q_seed=q0,
+                                     config=IKConfig(seed=seed, restarts=self.cfg.ik_restarts, active_joints=arm))
+        except BackendError as exc:
+            self.stats.fail(type(exc).__name__)
+            return None
+        return self._follow(q, arm, seed)
+
+    def _drive(self, base_pose: Pose) -> Segment | None:
+        """The mobile base to ``base_pose`` (x, y, yaw), the arm keeping its configuration."""
+        b = self.backend
+        names = list(b.joint_names)
+        base = tuple(n for n in names if n not in b.arm_joints)
+        if len(base) != 3:
+            self.stats.fail("robot has no planar base")
+            return None
+        q = np.array(b.get_state().joints, dtype=float)
+        yaw = float(np.arctan2(2 * (base_pose.quaternion[3] * base_pose.quaternion[2]),
+                               1 - 2 * base_pose.quaternion[2] ** 2))
+        lo, hi = b.joint_limits
+        for name, value in zip(base, (base_pose.position[0], base_pose.position[1], yaw)):
+            i = names.index(name)
+            if not lo[i] <= value <= hi[i]:
+                self.stats.fail("base pose outside the joint limits")
+                return None
+            q[i] = value
+        if b.config_collides(q):
+            self.stats.fail("base pose in collision")
+            return None
+        return self._follow(q, base, int(self.rng.integers(0, 2**31 - 1)))
+
+    def _follow(self, q: np.ndarray, active: tuple[str, ...], seed: int) -> Segment | None:
+        b = self.backend
+        try:
+            path = b.plan_motion(q, config=MotionConfig(seed=seed, timeout=self.cfg.motion_timeout,
+                                                        attempts=self.cfg.motion_attempts, active_joints=active))
         except BackendError as exc:
             self.stats.fail(type(exc).__name__)
             return None
@@ -187,10 +234,26 @@ class Refiner:
                 return "release", b
             region_atoms.append((a, b, region))
         for a, b, region in region_atoms:
+            if self._is_base(a) and b not in (self.gripper, held):
+                poses = self._base_targets(a, b, region, state)
+                if poses:
+                    return "drive", poses
+                continue
             poses = self._region_targets(a, b, region, state, held)
             if poses:
                 return "move", poses
+        if region_atoms:  # the step must reach a region, and no sample of it is usable here
+            return "move", []
         return "move", self._leave_targets(state)
+
+    def _is_base(self, name: str) -> bool:
+        o = self.view.objects[self.view.index(name)]
+        return o.role == ROBOT and name != self.gripper
+
+    def _base_targets(self, a: str, b: str, region, state: WorldState) -> list[Pose]:
+        """Base poses putting ``b`` in the base's region (the arm keeps its configuration)."""
+        world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
+        return [world[b] @ rel.inverse() for rel in self._sample_relative(a, b, region, self.cfg.candidates)]
 
     def _sample_relative(self, a: str, b: str, region, n: int) -> list[Pose]:
         oa, ob = self.view.objects[self.view.index(a)], self.view.objects[self.view.index(b)]
@@ -204,12 +267,18 @@ class Refiner:
         world = {**state.poses, **links, **{f.name: f.pose for f in self.view.scene.fixed}}
         g = links[self.gripper]
         n = self.cfg.candidates
+        if self._is_base(a) and b == self.gripper:  # e.g. the arm tucked relative to the base
+            return [world[a] @ rel for rel in self._sample_relative(a, b, region, n)]
+        if self._is_base(a) and held is not None and b == held:  # the held object carried relative to the base
+            grasp = g.inverse() @ world[held]
+            return [world[a] @ rel @ grasp.inverse() for rel in self._spins(b, self._sample_relative(a, b, region, n))]
         if a == self.gripper and b != held:
             return [world[b] @ rel.inverse() for rel in self._sample_relative(a, b, region, n)][: self.cfg.candidates]
         if held is not None and b == held and self._stays(a, held):
             grasp = g.inverse() @ world[held]
-            rels = self._rank_by_room(a, b, self._sample_relative(a, b, region, n), world)
-            return [world[a] @ rel @ grasp.inverse() for rel in rels if not self._overlaps(a, b, rel, world)]
+            rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
+            rels = [rel for rel in rels if not self._overlaps(a, b, rel, world)][: self.cfg.placements]
+            return [world[a] @ rel @ grasp.inverse() for rel in self._spins(b, rels)]
         if held is not None and a == held and self._stays(b, held):
             grasp = g.inverse() @ world[held]
             return [world[b] @ rel.inverse() @ grasp.inverse() for rel in self._sample_relative(a, b, region, n)]
@@ -218,6 +287,19 @@ class Refiner:
     def _stays(self, name: str, held: str | None) -> bool:
         o = self.view.objects[self.view.index(name)]
         return o.role != ROBOT and name != held
+
+    def _spins(self, b: str, rels: list[Pose]) -> list[Pose]:
+        """Each placement turned about ``b``'s symmetry axis (a can looks the same at any turn, but
+        the hand holding it does not: in a full box only some turns leave room for the fingers)."""
+        ob = self.view.objects[self.view.index(b)]
+        if ob.symmetry_axis is None:
+            return rels
+        n = ob.symmetry_order or self.cfg.spins
+        axis = np.zeros(3)
+        axis["xyz".index(ob.symmetry_axis)] = 1.0
+        turns = [Pose((0, 0, 0), tuple(np.append(axis * np.sin(np.pi * k / n), np.cos(np.pi * k / n))))
+                 for k in range(n)]
+        return [rel @ t for rel in rels for t in turns]
 
     def _overlaps(self, a: str, b: str, rel: Pose, world: dict[str, Pose]) -> bool:
         """Would ``b`` at ``rel`` (in ``a``'s frame) overlap a body of its own type? (skips hopeless IK)"""
@@ -230,26 +312,38 @@ class Refiner:
                     return True
         return False
 
-    def _rank_by_room(self, a: str, b: str, rels: list[Pose], world: dict[str, Pose]) -> list[Pose]:
-        """Placements of ``b`` relative to ``a``, sorted by the room each leaves for one more ``b``-type body.
+    def _rank_by_room(self, a: str, b: str, region, rels: list[Pose], world: dict[str, Pose]) -> list[Pose]:
+        """Placements of ``b`` relative to ``a``, most room left for further ``b``-type bodies first.
 
-        Room = how many of the other candidate spots stay free (two radii from every body of
-        that type already there and from the candidate); ties go to the spot farthest from the
-        bodies already placed.
+        Room = how many more bodies fit after the placement: the region's own samples (probes)
+        farther than two radii from every body already there and from the candidate, packed
+        greedily from the region's rim inwards. Ties go to candidates nearer the rim.
         """
         ob = self.view.objects[self.view.index(b)]
         ta_inv = world[a].inverse()
         occupied = np.array([(ta_inv @ world[o.name]).position for o in self.view.objects
                              if o.type == ob.type and o.name != b and o.name in world]).reshape(-1, 3)
-        cand = np.array([r.position for r in rels])
+        probes = np.array([r.position for r in self._sample_relative(a, b, region, 192)])
+        centre = probes.mean(axis=0)
+        probes = probes[np.argsort(-np.linalg.norm(probes[:, :2] - centre[:2], axis=1))]
         clear, tall = 2.0 * ob.radius, 2.0 * ob.half_extents[2]
+
+        def apart(p, q):  # (P,), True where p[i] and q do not overlap
+            return (np.linalg.norm(p[:, :2] - q[None, :2], axis=1) >= clear) | (np.abs(p[:, 2] - q[2]) >= tall)
+
+        base_free = np.ones(len(probes), dtype=bool)
+        for o in occupied:
+            base_free &= apart(probes, o)
         scores = []
-        for c in cand:
-            taken = np.vstack([occupied, c[None]])
-            d = np.linalg.norm(cand[:, None, :2] - taken[None, :, :2], axis=-1)
-            blocked = ((d < clear) & (np.abs(cand[:, None, 2] - taken[None, :, 2]) < tall)).any(axis=1)
-            gap = np.linalg.norm(occupied[:, :2] - c[None, :2], axis=-1).min() if len(occupied) else np.inf
-            scores.append((int((~blocked).sum()), float(gap)))
+        for r in rels:
+            c = np.array(r.position)
+            free = base_free & apart(probes, c)
+            count = 0
+            for i in np.flatnonzero(free):
+                if free[i]:
+                    count += 1
+                    free &= apart(probes, probes[i])
+            scores.append((count, float(np.linalg.norm(c[:2] - centre[:2]))))
         order = sorted(range(len(rels)), key=lambda i: (-scores[i][0], -scores[i][1], i))
         return [rels[i] for i in order]
 

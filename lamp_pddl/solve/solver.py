@@ -50,11 +50,14 @@ class SolveResult:
     domain: Any = None
     validation: dict[str, Any] | None = None
     detail: str = ""
+    dropped_goals: tuple[str, ...] = ()
+    """Goal relations no learned action can add (and not true initially): left to the geometric check."""
 
     def to_json(self) -> dict[str, Any]:
         return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
                 "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
                 "plans_tried": self.plans_tried, "samples": self.samples, "relaxed_predicates": list(self.relaxed),
+                "dropped_goals": list(self.dropped_goals),
                 "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
                 "detail": self.detail}
 
@@ -96,9 +99,13 @@ class Solver:
         links = backend.forward_kinematics(np.array(task.initial.joints))
         init = view.abstract(task.initial, links)
         goal = transcribe(view, task, links, np.random.default_rng(cfg.seed))
+        addable = {p for a in self.model.actions for p, _ in a.add_effects}
+        unreachable = sorted(g for g in goal if g[0] not in addable and g not in init)
+        goal = frozenset(goal) - set(unreachable)
         domain, problem = view.problem(task.name.replace(" ", "_") or "task", init, goal)
         times["abstraction"] = time.monotonic() - t0
-        result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem)
+        result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem,
+                             dropped_goals=tuple(f"({p} {' '.join(args)})" for p, args in unreachable))
         refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
                                                           "seed": cfg.seed}))
         order = relaxation_order(self.model, domain)
@@ -114,12 +121,14 @@ class Solver:
                     found_any = True
                     result.plans_tried += 1
                     t = time.monotonic()
-                    segments = refiner.refine(plan, task.initial)
+                    # an equal share of the remaining time for this plan and each one still to come
+                    share = (deadline - t) / max(1, cfg.k - result.plans_tried + 1)
+                    segments = refiner.refine(plan, task.initial, deadline=min(deadline, t + share))
                     times["refinement"] += time.monotonic() - t
                     result.samples = refiner.stats.samples
                     if segments is not None:
                         return self._finish(result, plan, segments, backend, task, dropped, t0)
-                    if time.monotonic() > deadline:
+                    if time.monotonic() > deadline and result.plans_tried < cfg.k:
                         return self._end(result, "timeout", dropped, t0, refiner)
                     t = time.monotonic()
                 times["task_planning"] += time.monotonic() - t
