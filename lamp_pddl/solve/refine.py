@@ -16,7 +16,10 @@ For each plan step (paper App. F, STAMP-style):
 A step is accepted when the learned abstraction of the new state contains the step's add effects
 and none of its delete effects. Each step gets ``samples_per_step`` tries; when they run out the
 refiner backtracks to the previous step's next sample; ``None`` means the plan has no refinement
-within the budget. Every motion comes from the backend's motion planner.
+within the budget. When a refined step leaves the world where the *next* step's preconditions do
+not hold (the learned effects missed a side effect), refinement stops and reports the
+divergence, so the solver can replan from the abstraction of the real state. Every motion comes
+from the backend's motion planner.
 """
 from __future__ import annotations
 
@@ -45,7 +48,7 @@ class RefineConfig:
     placements: int = 16
     """Best-ranked placements tried per sample round (each in ``spins`` turns if symmetric)."""
     spins: int = 12
-    ik_restarts: int = 4
+    ik_restarts: int = 10
     """IK restarts per candidate pose: many candidates are tried, so each gets a short search."""
     motion_timeout: float = 3.0
     motion_attempts: int = 1
@@ -80,11 +83,13 @@ class Refiner:
         self.stats = RefineStats()
         self.rng = np.random.default_rng(cfg.seed)
         self.gripper = backend.grippers[0]
+        self.divergence: tuple[int, list[Segment], WorldState] | None = None
 
     # ------------------------------------------------------------------ search
     def refine(self, plan: list, start: WorldState, deadline: float | None = None) -> list[Segment] | None:
         """Segments (one per step) realising ``plan`` from ``start``, or None (also at ``deadline``)."""
         self._deadline = deadline if deadline is not None else self.cfg.deadline
+        self.divergence = None
         n = len(plan)
         states = [start]
         segments: list[Segment] = []
@@ -109,6 +114,14 @@ class Refiner:
             seg = self._attempt(plan[i], states[i])
             if seg is None:
                 continue
+            if i + 1 < n and not self.applicable(plan[i + 1], seg.states[-1]):
+                # the world moved on differently from the model (driving to one can leaves the
+                # model believing another is still in reach): resampling cannot mend a wrong
+                # prediction, so stop here and let the solver replan from what is really there
+                self.divergence = (sum(len(x.states) for x in segments) + len(seg.states), segments + [seg],
+                                   seg.states[-1])
+                self.stats.fail("next step's preconditions false in the refined state")
+                return None
             segments.append(seg)
             states.append(seg.states[-1])
             i += 1
@@ -120,6 +133,13 @@ class Refiner:
 
     def _links(self, state: WorldState) -> dict[str, Pose]:
         return self.backend.forward_kinematics(np.array(state.joints))
+
+    def applicable(self, step, state: WorldState) -> bool:
+        """Do ``step``'s preconditions hold in the learned abstraction of ``state``?"""
+        atoms = self.view.abstract(state, self._links(state))
+        body = {v: k for k, v in self.view.pddl_names().items()}
+        pre = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.preconditions}
+        return pre <= atoms
 
     def accepted(self, step, state: WorldState) -> bool:
         atoms = self.view.abstract(state, self._links(state))

@@ -33,6 +33,8 @@ class SolveConfig:
     timeout: float = 120.0
     seed: int = 0
     max_relaxations: int = 6
+    max_replans: int = 24
+    replan_k: int = 3
     refine: RefineConfig = field(default_factory=RefineConfig)
 
 
@@ -42,6 +44,7 @@ class SolveResult:
     n_objects: int
     plan: list = field(default_factory=list)
     plans_tried: int = 0
+    replans: int = 0
     samples: int = 0
     relaxed: tuple[str, ...] = ()
     times: dict[str, float] = field(default_factory=dict)
@@ -56,7 +59,7 @@ class SolveResult:
     def to_json(self) -> dict[str, Any]:
         return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
                 "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
-                "plans_tried": self.plans_tried, "samples": self.samples, "relaxed_predicates": list(self.relaxed),
+                "plans_tried": self.plans_tried, "replans": self.replans, "samples": self.samples, "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
                 "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
                 "detail": self.detail}
@@ -123,11 +126,12 @@ class Solver:
                     t = time.monotonic()
                     # an equal share of the remaining time for this plan and each one still to come
                     share = (deadline - t) / max(1, cfg.k - result.plans_tried + 1)
-                    segments = refiner.refine(plan, task.initial, deadline=min(deadline, t + share))
+                    ctx = _Context(view, planning_domain, problem, refiner, min(deadline, t + share), backend)
+                    done = self._refine(ctx, plan, task.initial, [], [], 0, result)
                     times["refinement"] += time.monotonic() - t
                     result.samples = refiner.stats.samples
-                    if segments is not None:
-                        return self._finish(result, plan, segments, backend, task, dropped, t0)
+                    if done is not None:
+                        return self._finish(result, done[0], done[1], backend, task, dropped, t0)
                     if time.monotonic() > deadline and result.plans_tried < cfg.k:
                         return self._end(result, "timeout", dropped, t0, refiner)
                     t = time.monotonic()
@@ -142,6 +146,33 @@ class Solver:
                 return self._end(result, "unsolvable" if time.monotonic() <= deadline else "timeout", dropped, t0,
                                  refiner)
             dropped.append(order[len(dropped)])
+
+    def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
+        """Refine ``plan`` from ``start``; where the refined world leaves the model's prediction,
+        replan from the abstraction of what is really there (up to ``max_replans`` times)."""
+        segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline)
+        if segments is not None:
+            return prefix_plan + list(plan), prefix_segments + segments
+        div = ctx.refiner.divergence
+        if div is None or depth >= self.config.max_replans or time.monotonic() > ctx.deadline:
+            return None
+        _, done_segments, state = div
+        done_plan = prefix_plan + list(plan[:len(done_segments)])
+        links = ctx.backend.forward_kinematics(np.array(state.joints))
+        _, now = ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
+        replan = _rebind_init(ctx.problem, ctx.domain, now.init)
+        result.replans += 1
+        try:
+            for plan2 in self.planner.plans(ctx.domain, replan, self.config.replan_k,
+                                            max(1.0, ctx.deadline - time.monotonic())):
+                got = self._refine(ctx, plan2, state, done_plan, prefix_segments + done_segments, depth + 1, result)
+                if got is not None:
+                    return got
+                if time.monotonic() > ctx.deadline:
+                    return None
+        except PlannerTimeout:
+            return None
+        return None
 
     def _end(self, result: SolveResult, status: str, dropped, t0, refiner) -> SolveResult:
         result.status = status
@@ -171,6 +202,22 @@ class Solver:
         result.relaxed = tuple(dropped)
         result.times["total"] = time.monotonic() - t0
         return result
+
+
+@dataclass
+class _Context:
+    view: TaskView
+    domain: Any
+    problem: Any
+    refiner: Refiner
+    deadline: float
+    backend: Any
+
+
+def _rebind_init(problem, domain, init):
+    from lamp_pddl.pddl.structs import Problem
+
+    return Problem(problem.name, domain, problem.objects, init, problem.goal)
 
 
 def _rebind(problem, domain):
