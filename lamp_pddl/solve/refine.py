@@ -164,6 +164,8 @@ class Refiner:
                 for pose in target:
                     if self._out_of_time():
                         return None
+                    if not self._predicted(step, state, pose, kind):
+                        continue
                     seg = self._drive(pose) if kind == "drive" else self._move(pose)
                     if seg is not None and self.accepted(step, seg.states[-1]):
                         return seg
@@ -177,6 +179,38 @@ class Refiner:
             self.stats.fail("abstraction after the step misses its effects")
             return None
         return seg
+
+    def _predicted(self, step, state: WorldState, pose: Pose, kind: str) -> bool:
+        """Would the step's effects on the moved bodies hold with the gripper (or base) at ``pose``?
+
+        The paper's interpreter for an action is the intersection of its effect relations'
+        regions; sampling one region and checking the others on the predicted poses (no IK, no
+        motion) keeps only candidates in that intersection.
+        """
+        links = dict(self._links(state))
+        held = state.held.get(self.gripper)
+        poses = dict(state.poses)
+        grasp = links[self.gripper].inverse() @ poses[held] if held else None
+        if kind == "drive":
+            base = next(n for n in links if n != self.gripper and n in self.view.vocabulary.index)
+            arm = links[base].inverse() @ links[self.gripper]
+            links[base] = pose
+            links[self.gripper] = pose @ arm
+        else:
+            links[self.gripper] = pose
+        if held:
+            poses[held] = links[self.gripper] @ grasp
+        moved = {n for n in links if n in self.view.vocabulary.index} | ({held} if held else set())
+        atoms = self.view.abstract(WorldState(poses, state.joints, state.held), links)
+        body = {v: k for k, v in self.view.pddl_names().items()}
+
+        def relevant(a):
+            return {body[o.name] for o in a.objects} & moved
+
+        add = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.add_effects if relevant(a)}
+        dele = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.delete_effects
+                if relevant(a)}
+        return add <= atoms and not (dele & atoms)
 
     def _snapshot(self) -> Segment:
         s = self.backend.get_state()
