@@ -203,6 +203,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     try:
         return args.func(args)
+    except BrokenPipeError:  # e.g. `lamp-pddl problem keva --list | head`: the reader left, not an error
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except LampError as exc:
         print(f"lamp-pddl: error: {exc}", file=sys.stderr)
         return 2
