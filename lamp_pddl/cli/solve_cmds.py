@@ -9,11 +9,11 @@ from pathlib import Path
 
 
 def _cmd_solve(args: argparse.Namespace) -> int:
-    from lamp_pddl.learn.model import load_model
+    from lamp_pddl.expert import load_any_model
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.task import Task
 
-    model = load_model(args.model)
+    model = load_any_model(args.model)
     task = Task.load(args.task)
     r = solve_task(model, task, args.output, args.topk, args.planner, args.k, args.timeout, args.seed, args.backend)
     data = r.to_json()
@@ -71,11 +71,12 @@ def _cmd_quickstart(args: argparse.Namespace) -> int:
 
 def add_commands(sub) -> None:
     p = sub.add_parser("solve", help="solve a task with a learned (or hand-written) model; write plan and trajectory")
-    p.add_argument("model", help="model directory (from `lamp-pddl learn`)")
+    p.add_argument("model", help="model directory (from `lamp-pddl learn`), a hand-written expert model directory "
+                                  "(domain.pddl + expert.yaml), or expert:DOMAIN for a built-in one")
     p.add_argument("task", help="task YAML (lamp_pddl.task/1), e.g. problems/packing/pack2_layout0.yaml")
     p.add_argument("-o", "--output", required=True, help="output directory")
     p.add_argument("--planner", default="fast-downward", help="unified-planning oneshot engine (default fast-downward)")
-    p.add_argument("--topk", default="oneshot", help="plan generator: oneshot (forbid-iterative) or kstar")
+    p.add_argument("--topk", default="oneshot", help="plan generator: oneshot (forbid-iterative), kstar or symk (or a registered one)")
     p.add_argument("--k", type=int, default=20, help="plans to try")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds for the whole solve")
     p.add_argument("--seed", type=int, default=0)

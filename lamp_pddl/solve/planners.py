@@ -10,6 +10,8 @@ group), so a user's own planner plugs in without touching lamp_pddl.
 * ``oneshot``: any unified-planning oneshot engine (Fast Downward by default, with
   ``fast_downward_search_time_limit`` as well as UP's timeout); one plan per call, then a
   forbid-iterative loop: each found plan is excluded by an extra goal-reachability condition.
+* ``symk``: SymK top-k planning (``up-symk``, symbolic search on Fast Downward), through
+  unified-planning's anytime interface: plans stream out as SymK finds them, cheapest first.
 """
 from __future__ import annotations
 
@@ -155,7 +157,66 @@ def _strip(plan, domain, problem) -> list:
     return parse_plan_lines(lines, domain, problem)
 
 
+class SymKPlanner:
+    """Top-k plans from SymK (``up-symk``), streamed through unified-planning's AnytimePlanner.
+
+    SymK's top-k search (``symk_bd``, ``symk_fw``) enumerates plans in order of cost, so the first
+    plan is optimal (for our unit-cost domains: shortest) and, unlike K*, each plan is handed over
+    as soon as it is found, so the solver can start refining it while SymK keeps searching. SymK
+    reports the last plan twice (once found, once as the final result), hence the de-duplication.
+
+    Why these options: the Fast Downward driver writes its translator output ``output.sas`` into
+    the *current* directory, and a killed run leaves it there (and two runs in one directory would
+    share it), so ``--sas-file`` puts it in a temporary directory of ours. UP's timeout ends the
+    run by SIGTERM to the child's whole process group; the driver's ``--overall-time-limit`` (CPU
+    rlimits, SIGKILL at the hard limit) is a backstop a few seconds later, should that fail or
+    this process die first. ``loopless`` asks for plans that never revisit a state.
+
+    ``direction``: forward search (``fw``, our default) returns the same plans every time; SymK's
+    own default, bidirectional search (``bd``), picks its next step by measured time, so which
+    plans of equal cost it returns (and their order) varies from run to run on the same input,
+    and lamp_pddl promises the same result for the same data and seed.
+    """
+
+    name = "symk"
+
+    def __init__(self, direction: str = "fw", loopless: bool = False):
+        if direction not in ("bd", "fw", "bw"):
+            raise ValueError(f"SymK search direction must be 'bd', 'fw' or 'bw', not {direction!r}")
+        self.direction = direction
+        self.loopless = loopless
+
+    def plans(self, domain, problem, k: int, timeout: float) -> Iterator[list]:
+        from unified_planning.engines import PlanGenerationResultStatus as S
+        from unified_planning.shortcuts import AnytimePlanner
+
+        from lamp_pddl.pddl.up_bridge import plan_from_up, to_up
+
+        up_problem = to_up(domain, problem)
+        deadline = time.monotonic() + timeout
+        seen: set[tuple] = set()
+        out_of_time = False
+        with tempfile.TemporaryDirectory(prefix="lamp_symk_") as tmp:
+            search = (f"symk_{self.direction}(simple={self.loopless},plan_selection=top_k(num_plans={k},"
+                      f"dump_plans=true),bound=infinity)")
+            params = {"number_of_plans": k, "symk_anytime_search_config": search,
+                      "symk_driver_options": ["--sas-file", str(Path(tmp) / "output.sas"),
+                                              "--overall-time-limit", f"{int(timeout) + 5}s"]}
+            with AnytimePlanner(name="symk", params=params) as planner:
+                for res in planner.get_solutions(up_problem, timeout=timeout):
+                    if res.plan is not None and len(seen) < k:
+                        ops = plan_from_up(res.plan, domain, problem)
+                        if tuple(ops) not in seen:
+                            seen.add(tuple(ops))
+                            yield ops
+                    if res.status == S.TIMEOUT or (res.status == S.INTERNAL_ERROR and time.monotonic() >= deadline):
+                        out_of_time = True
+        if out_of_time and not seen:
+            raise PlannerTimeout(f"SymK found no plan within {timeout:.0f} s")
+
+
 PLANNERS = Registry("lamp_pddl.planners", {
     "kstar": "lamp_pddl.solve.planners:KStarPlanner",
     "oneshot": "lamp_pddl.solve.planners:OneshotPlanner",
+    "symk": "lamp_pddl.solve.planners:SymKPlanner",
 }, "plan generator")

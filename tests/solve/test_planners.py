@@ -1,11 +1,13 @@
-"""Plan generators on a small typed problem: distinct plans, real Fast Downward and K*, hard kills."""
+"""Plan generators on a small typed problem: distinct plans, real Fast Downward, K* and SymK, hard kills."""
+import os
+import random
 import sys
 import time
 
 import pytest
 
 from lamp_pddl.pddl.structs import Domain, LiftedOperator, Object, Predicate, Problem, Type, Variable
-from lamp_pddl.solve.planners import PLANNERS, KStarPlanner, OneshotPlanner, run_killable
+from lamp_pddl.solve.planners import PLANNERS, KStarPlanner, OneshotPlanner, PlannerTimeout, SymKPlanner, run_killable
 
 ROOM, BALL = Type("room"), Type("ball")
 AT = Predicate("in-room", (BALL, ROOM))
@@ -25,7 +27,56 @@ def _valid(plan) -> bool:
     return PROBLEM.goal <= state
 
 
-@pytest.mark.parametrize("planner", [OneshotPlanner(), KStarPlanner()], ids=["oneshot", "kstar"])
+# One ball that can move only once (``fresh`` is used up): exactly one plan, or none without ``fresh``.
+FRESH = Predicate("fresh", (BALL,))
+MOVE_ONCE = LiftedOperator("move", (B, FROM, TO), {AT(B, FROM), FRESH(B)}, {AT(B, TO)}, {AT(B, FROM), FRESH(B)})
+ONCE = Domain("once", (ROOM, BALL), (AT, FRESH), (MOVE_ONCE,))
+ONE_PLAN = Problem("one", ONCE, (R1, R2, R3, B1), {AT(B1, R1), FRESH(B1)}, {AT(B1, R2)})
+NO_PLAN = Problem("none", ONCE, (R1, R2, R3, B1), {AT(B1, R1)}, {AT(B1, R2)})
+
+GENERATORS = pytest.mark.parametrize("planner", [OneshotPlanner(), KStarPlanner(), SymKPlanner()],
+                                     ids=["oneshot", "kstar", "symk"])
+
+
+def _puzzle(n: int = 5, seed: int = 0, moves: int = 400):
+    """A scrambled n*n sliding-tile puzzle: optimal search on the 24-puzzle takes far longer than a test."""
+    tile, pos = Type("tile"), Type("pos")
+    at, blank, adj = Predicate("tile-at", (tile, pos)), Predicate("blank", (pos,)), Predicate("adj", (pos, pos))
+    t, a, b = Variable("t", tile), Variable("from", pos), Variable("to", pos)
+    slide = LiftedOperator("slide", (t, a, b), {at(t, a), blank(b), adj(a, b)}, {at(t, b), blank(a)},
+                           {at(t, a), blank(b)})
+    domain = Domain("puzzle", (tile, pos), (at, blank, adj), (slide,))
+    cells = [(i, j) for i in range(n) for j in range(n)]
+    cell = {c: Object(f"p{c[0]}_{c[1]}", pos) for c in cells}
+    tiles = [Object(f"t{i}", tile) for i in range(1, n * n)]
+    goal_layout = dict(zip(cells, tiles + [None]))
+    layout, hole, rng = dict(goal_layout), cells[-1], random.Random(seed)
+    for _ in range(moves):
+        c = rng.choice([c for c in cells if abs(c[0] - hole[0]) + abs(c[1] - hole[1]) == 1])
+        layout[hole], layout[c], hole = layout[c], None, c
+    init = {adj(cell[c], cell[d]) for c in cells for d in cells if abs(c[0] - d[0]) + abs(c[1] - d[1]) == 1}
+    init |= {at(x, cell[c]) for c, x in layout.items() if x} | {blank(cell[hole])}
+    goal = {at(x, cell[c]) for c, x in goal_layout.items() if x}
+    return domain, Problem("scrambled", domain, tuple(cell.values()) + tuple(tiles), init, goal)
+
+
+def _live_symk_processes() -> set[int]:
+    """Pids of SymK's processes (driver, translator, search) that are alive; zombies have ended."""
+    found = set()
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                state = f.read().rsplit(")", 1)[1].split()[0]
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                cmdline = f.read()
+        except OSError:
+            continue
+        if state != "Z" and b"up_symk" in cmdline:
+            found.add(int(pid))
+    return found
+
+
+@GENERATORS
 def test_plans_are_valid_and_distinct(planner):
     plans = list(planner.plans(DOMAIN, PROBLEM, 4, 60))
     assert len(plans) == 4
@@ -33,13 +84,49 @@ def test_plans_are_valid_and_distinct(planner):
     assert len({tuple(s.pddl() for s in p) for p in plans}) == 4
 
 
-def test_kstar_returns_the_optimal_plans_first():
-    plans = list(KStarPlanner().plans(DOMAIN, PROBLEM, 3, 60))
+@pytest.mark.parametrize("planner", [KStarPlanner(), SymKPlanner(), SymKPlanner("fw")],
+                         ids=["kstar", "symk", "symk-bd"])
+def test_top_k_planners_return_the_optimal_plans_first(planner):
+    plans = list(planner.plans(DOMAIN, PROBLEM, 3, 60))
     assert [len(p) for p in plans][0] == 2
+    assert [len(p) for p in plans] == sorted(len(p) for p in plans)
 
 
-def test_registry_names_both_generators():
-    assert {"kstar", "oneshot"} <= set(PLANNERS.names())
+@pytest.mark.parametrize("k", [1, 3])
+def test_symk_returns_exactly_k_plans(k):
+    plans = list(SymKPlanner().plans(DOMAIN, PROBLEM, k, 60))
+    assert len(plans) == k and all(_valid(p) for p in plans)
+
+
+@GENERATORS
+def test_fewer_plans_than_k_then_none_without_error(planner):
+    assert [[s.pddl() for s in p] for p in planner.plans(ONCE, ONE_PLAN, 4, 60)] == [["(move b1 r1 r2)"]]
+    assert list(planner.plans(ONCE, NO_PLAN, 4, 60)) == []
+
+
+def test_symk_default_forward_search_gives_the_same_plans_every_run():
+    runs = [[[s.pddl() for s in p] for p in SymKPlanner().plans(DOMAIN, PROBLEM, 6, 60)] for _ in range(2)]
+    assert runs[0] == runs[1]
+
+
+def test_symk_timeout_raises_and_leaves_no_process(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the Fast Downward driver would write output.sas here
+    domain, problem = _puzzle()
+    before = _live_symk_processes()
+    t0 = time.monotonic()
+    with pytest.raises(PlannerTimeout):
+        list(SymKPlanner().plans(domain, problem, 1, 2.0))
+    assert time.monotonic() - t0 < 6
+    deadline = time.monotonic() + 2
+    while _live_symk_processes() - before and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not _live_symk_processes() - before
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_registry_names_all_generators():
+    assert {"kstar", "oneshot", "symk"} <= set(PLANNERS.names())
+    assert isinstance(PLANNERS.get("symk")(), SymKPlanner)
 
 
 def test_run_killable_kills_the_child_at_the_timeout():

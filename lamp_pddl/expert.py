@@ -1,0 +1,254 @@
+"""Hand-written expert models (the paper's STAMP baseline), solved by the same engine as learned ones.
+
+An expert model directory holds::
+
+    domain.pddl   a hand-written typed PDDL domain over lamp_pddl's relation vocabulary
+    expert.yaml   schema lamp_pddl.expert/1: the domain whose bodies it describes, and for every
+                  region relation a hand-coded classifier and sampler (a box of relative positions,
+                  an orientation and a tolerance, the grasp channel)
+
+Why the same relation names (``box_can_1``, ``gripper_can_0``, ``free_gripper_can_2``) as a
+learned model: the solver, the goal transcription and the refiner then run unchanged, so the
+baseline measures the *model* (hand-written actions and regions against invented ones) and
+nothing else. The comments in ``domain.pddl`` and ``meaning`` in ``expert.yaml`` say what each
+relation means; ``t1_t2_0`` is "in none of the pair's regions" and ``free_t1_t2_k`` "region k of
+the primary has room for another t2", exactly as for a learned model.
+
+:func:`load_expert` returns a :class:`~lamp_pddl.learn.model.LearnedModel` whose regions are
+:class:`BoxRegion`: a relative pose is a member when its position lies in the box and its
+orientation is within ``tolerance`` of the stated one; samples are uniform in the box at exactly
+that orientation (free turns about a symmetry axis are drawn by the refiner, as for learned regions).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from lamp_pddl.errors import InputError
+
+EXPERT_SCHEMA = "lamp_pddl.expert/1"
+_CHANNELS = {None: -1, "none": 0, "holding": 1, "other": 2}
+"""``grasp`` of a gripper relation: holding nothing, this body or another; absent for other pairs."""
+_NAME = re.compile(r"^(free_)?([a-z][a-z0-9]*)_([a-z][a-z0-9]*)_(\d+)$")
+
+
+@dataclass(frozen=True, eq=False)
+class BoxRegion:
+    """A hand-coded region: positions in ``[low, high]`` and one orientation (``rotation`` features)."""
+
+    types: tuple[str, str]
+    channel: int
+    low: np.ndarray
+    high: np.ndarray
+    rotation: np.ndarray
+    tolerance: float
+    samples: np.ndarray
+    meaning: str = ""
+    support: float = 1.0
+    threshold: float = 0.0
+
+    @property
+    def centroid(self) -> np.ndarray:
+        return np.concatenate([(self.low + self.high) / 2, self.rotation])
+
+    @property
+    def n_samples(self) -> int:
+        return len(self.samples)
+
+    def score(self, feats: np.ndarray) -> np.ndarray:
+        """Smallest margin (m, or rad for the orientation) to the region's boundary; member iff >= 0."""
+        feats = np.atleast_2d(feats)
+        pos = feats[:, :3]
+        half = (self.high - self.low) / 2
+        margin = np.min(half - np.abs(pos - (self.low + self.high) / 2), axis=1)
+        return np.minimum(margin, self.tolerance - _angle(feats[:, 3:], self.rotation))
+
+    def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        pos = rng.uniform(self.low, self.high, size=(n, 3))
+        return np.concatenate([pos, np.broadcast_to(self.rotation, (n, len(self.rotation)))], axis=1)
+
+
+def _angle(rot: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Angle between rotation features: one axis (3 values) or two frame columns (6 values)."""
+    def between(a, b):
+        a = a / np.maximum(np.linalg.norm(a, axis=1, keepdims=True), 1e-12)
+        return np.arccos(np.clip(a @ (b / np.linalg.norm(b)), -1.0, 1.0))
+
+    if len(target) == 3:
+        return between(rot, target)
+    return np.maximum(between(rot[:, :3], target[:3]), between(rot[:, 3:], target[3:]))
+
+
+def is_expert_dir(path: str | Path) -> bool:
+    return (Path(path) / "expert.yaml").is_file()
+
+
+def expert_dir(domain: str) -> Path:
+    """The expert model shipped with a built-in domain (``domains/<name>/expert``)."""
+    from lamp_pddl.domains import get_domain
+
+    module = __import__(type(get_domain(domain)).__module__, fromlist=["_"])
+    path = Path(module.__file__).parent / "expert"
+    if not is_expert_dir(path):
+        raise InputError("domain", f"domain {domain!r} has no hand-written expert model",
+                         "write domains/<name>/expert/{domain.pddl,expert.yaml}", str(path))
+    return path
+
+
+def resolve_model_dir(spec: str | Path) -> Path:
+    """``expert:<domain>`` -> the built-in expert directory; anything else is a path."""
+    s = str(spec)
+    return expert_dir(s.split(":", 1)[1]) if s.startswith("expert:") else Path(s)
+
+
+def load_any_model(spec: str | Path):
+    """A learned model directory, a hand-written expert directory, or ``expert:<domain>``."""
+    from lamp_pddl.learn.model import load_model
+
+    path = resolve_model_dir(spec)
+    return load_expert(path) if is_expert_dir(path) else load_model(path)
+
+
+def load_expert(directory: str | Path):
+    """Read an expert directory into a model the solver runs like a learned one (see module doc)."""
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.files import read_mapping
+    from lamp_pddl.learn.model import LearnedModel
+
+    directory = Path(directory)
+    ypath, dpath = directory / "expert.yaml", directory / "domain.pddl"
+    for p in (ypath, dpath):
+        if not p.is_file():
+            raise InputError("", f"missing {p.name}", "an expert model needs domain.pddl and expert.yaml",
+                             str(directory))
+    spec = read_mapping(ypath)
+    if spec.get("schema") != EXPERT_SCHEMA:
+        raise InputError("schema", f"unsupported schema {spec.get('schema')!r}", f"write schema: {EXPERT_SCHEMA}",
+                         str(ypath))
+    scene = get_domain(_field(spec, "domain", str, ypath)).training_scene()
+    domain = _read_domain(dpath)
+    types = tuple(t.name for t in domain.types)
+    objects = _type_objects(scene, types)
+    regions = _regions(_field(spec, "relations", dict, ypath), objects, ypath)
+    _check_predicates(domain, regions, objects, dpath)
+    from lamp_pddl.learn.objects import type_order
+
+    order = type_order(tuple(objects.values()))
+    return LearnedModel(domain.name, types, order, regions, _actions(domain), _free_pairs(regions, objects),
+                        {"expert": str(directory)})
+
+
+def _field(spec: dict, key: str, kind: type, path: Path):
+    if not isinstance(spec.get(key), kind):
+        raise InputError(key, f"missing or not a {kind.__name__}", f"give `{key}` in expert.yaml", str(path))
+    return spec[key]
+
+
+def _read_domain(path: Path):
+    from lamp_pddl.pddl.up_bridge import read_pddl
+
+    try:
+        return read_pddl(path)[0]
+    except Exception as exc:  # noqa: BLE001 - the reader's many exception types all mean "bad file"
+        raise InputError("", f"cannot parse the domain ({type(exc).__name__}: {exc})",
+                         "write typed STRIPS PDDL (:types, :predicates, :action)", str(path)) from None
+
+
+def _type_objects(scene, types: tuple[str, ...]) -> dict:
+    """One learner object per type: the scene's bodies give shapes and symmetries; other types are robot parts."""
+    from lamp_pddl.learn.objects import ROBOT, LearnerObject, learner_objects
+
+    robot_parts = tuple(t for t in types if t not in scene.types)
+    out = {}
+    for o in learner_objects(scene, robot_parts, "expert scene"):
+        out.setdefault(o.type, o)
+    for t in types:
+        out.setdefault(t, LearnerObject(t, t, ROBOT, (0.0, 0.0, 0.0)))
+    return out
+
+
+def _regions(rels: dict, objects: dict, path: Path) -> dict:
+    from lamp_pddl.learn.relposes import rotation_feature
+
+    by_pair: dict[tuple[str, str], dict[int, BoxRegion]] = {}
+    for name in sorted(rels):
+        where = f"relations.{name}"
+        m = _NAME.match(name)
+        if not m or m.group(1) or int(m.group(4)) < 1:
+            raise InputError(where, "a region relation is named <primary type>_<secondary type>_<k>, k >= 1",
+                             "rename it, e.g. box_can_1", str(path))
+        types, k = (m.group(2), m.group(3)), int(m.group(4))
+        for t in types:
+            if t not in objects:
+                raise InputError(where, f"type {t!r} is not a type of domain.pddl", "declare it in :types", str(path))
+        r = rels[name]
+        try:
+            low = np.asarray(r["position"]["low"], float)
+            high = np.asarray(r["position"]["high"], float)
+            quat = np.asarray(r.get("orientation", [0.0, 0.0, 0.0, 1.0]), float)
+            tol = float(r.get("tolerance", 0.1))
+            channel = _CHANNELS[r.get("grasp")]
+        except (KeyError, TypeError, ValueError) as exc:
+            raise InputError(where, f"malformed region ({type(exc).__name__}: {exc})",
+                             "give position: {low: [x, y, z], high: [x, y, z]}, orientation: [x, y, z, w], "
+                             "tolerance: rad, grasp: none|holding|other (gripper relations only)", str(path)) from None
+        if low.shape != (3,) or high.shape != (3,) or quat.shape != (4,) or np.any(high < low) \
+                or not np.all(np.isfinite(np.concatenate([low, high, quat]))) or np.linalg.norm(quat) < 1e-9:
+            raise InputError(where, "position low/high must be 3 finite numbers with low <= high, orientation a "
+                             "nonzero xyzw quaternion", "fix the numbers", str(path))
+        rot = rotation_feature(objects[types[1]], quat / np.linalg.norm(quat))
+        rng = np.random.default_rng(k)
+        probes = np.concatenate([rng.uniform(low, high, (64, 3)), np.broadcast_to(rot, (64, len(rot)))], axis=1)
+        by_pair.setdefault(types, {})[k] = BoxRegion(types, channel, low, high, rot, tol, probes,
+                                                     str(r.get("meaning", "")))
+    out = {}
+    for types, ks in sorted(by_pair.items()):
+        if sorted(ks) != list(range(1, len(ks) + 1)):
+            raise InputError("relations", f"the regions of {types[0]}-{types[1]} are numbered {sorted(ks)}",
+                             "number them 1, 2, ... without gaps", str(path))
+        out[types] = tuple(ks[k] for k in sorted(ks))
+    return out
+
+
+def _free_pairs(regions: dict, objects: dict) -> tuple:
+    from lamp_pddl.learn.objects import STATIC
+
+    return tuple(t for t in sorted(regions) if objects[t[0]].role != STATIC)
+
+
+def _check_predicates(domain, regions: dict, objects: dict, path: Path) -> None:
+    free = set(_free_pairs(regions, objects))
+    for p in domain.predicates:
+        m = _NAME.match(p.name)
+        types = (m.group(2), m.group(3)) if m else None
+        k = int(m.group(4)) if m else -1
+        ok = m is not None and types in regions and k <= len(regions[types])
+        if ok and m.group(1):
+            ok = types in free and k >= 1 and tuple(t.name for t in p.types) == (types[0],)
+        elif ok:
+            ok = tuple(t.name for t in p.types) == types
+        if not ok:
+            raise InputError(f"predicate {p.name}", "not a relation of expert.yaml (t1_t2_k over (t1, t2), "
+                             "k = 0 for none, or free_t1_t2_k over (t1) for a robot part or movable t1)",
+                             "define the region in expert.yaml or rename the predicate", str(path))
+
+
+def _actions(domain) -> tuple:
+    from lamp_pddl.learn.actions import InventedAction
+
+    def atoms(xs):
+        return tuple(sorted((a.predicate.name, tuple(v.name for v in a.args)) for a in xs))
+
+    out = []
+    for op in domain.operators:
+        if op.negative_preconditions:
+            raise InputError(f"action {op.name}", "negative preconditions are not supported",
+                             "use the pair's _0 relation (in none of its regions) instead of (not ...)")
+        changed = sorted({v for _, args in atoms(op.add_effects | op.delete_effects) for v in args})
+        out.append(InventedAction(op.name, tuple((v.name, v.type.name) for v in op.parameters),
+                                  atoms(op.preconditions), atoms(op.add_effects), atoms(op.delete_effects), 0,
+                                  tuple(changed)))
+    return tuple(out)

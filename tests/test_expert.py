@@ -1,0 +1,109 @@
+"""Hand-written expert models: loading, their hand-coded regions, and solving with the same engine."""
+import json
+import shutil
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from lamp_pddl.cli.main import main
+from lamp_pddl.domains import get_domain
+from lamp_pddl.errors import InputError
+from lamp_pddl.expert import BoxRegion, expert_dir, load_any_model, load_expert
+from lamp_pddl.learn.model import LearnedModel
+from lamp_pddl.registry import create_backend
+from lamp_pddl.solve.abstraction import TaskView
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKING = get_domain("packing")
+
+
+def test_every_expert_directory_is_installed_as_package_data():
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]
+    for d in sorted((ROOT / "domains").glob("*/expert")):
+        assert "expert/*" in data.get(f"lamp_pddl.domains.{d.parent.name}", []), d
+
+
+def test_packing_expert_loads_as_a_model_with_its_hand_written_actions():
+    model = load_any_model("expert:packing")
+    assert isinstance(model, LearnedModel)
+    assert sorted(a.name for a in model.actions) == ["approach", "grasp", "lift", "place", "release", "retreat"]
+    assert {t: len(rs) for t, rs in model.regions.items()} == {
+        ("box", "can"): 1, ("gripper", "can"): 2, ("table", "can"): 1}
+    assert all(isinstance(r, BoxRegion) for rs in model.regions.values() for r in rs)
+    domain = model.to_domain()
+    place = domain.operator_named("place")
+    assert {a.predicate.name for a in place.preconditions} == {"gripper_can_2", "table_can_0", "box_can_0"}
+
+
+def test_expert_classifiers_abstract_a_packing_scene():
+    model = load_expert(expert_dir("packing"))
+    task = PACKING.test_task(3, 0)
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    init = view.abstract(task.initial, b.forward_kinematics(np.array(task.initial.joints)))
+    for can in ("can1", "can2", "can3"):
+        assert ("table_can_1", ("table", can)) in init
+        assert ("box_can_0", ("box1", can)) in init
+        assert ("gripper_can_0", ("gripper", can)) in init
+    assert ("free_gripper_can_2", ("gripper",)) in init
+
+
+def test_box_region_samples_are_members_and_outside_poses_are_not():
+    model = load_any_model("expert:packing")
+    box = model.regions[("box", "can")][0]
+    x = box.sample(200, np.random.default_rng(0))
+    assert np.all(box.score(x) >= 0)
+    assert np.all(np.abs(x[:, :2]) <= 0.042) and np.allclose(x[:, 3:], [0, 0, 1])
+    far = x.copy()
+    far[:, 0] += 0.2
+    tilted = x.copy()
+    tilted[:, 3:] = [0.0, np.sin(0.3), np.cos(0.3)]
+    assert np.all(box.score(far) < 0) and np.all(box.score(tilted) < 0)
+
+
+def _copy(tmp_path) -> Path:
+    d = tmp_path / "expert"
+    shutil.copytree(expert_dir("packing"), d)
+    return d
+
+
+def test_a_predicate_without_a_region_is_refused_naming_the_file(tmp_path):
+    d = _copy(tmp_path)
+    text = (d / "domain.pddl").read_text().replace("(box_can_1 ?b - box ?c - can)",
+                                                  "(box_can_1 ?b - box ?c - can) (box_can_2 ?b - box ?c - can)")
+    (d / "domain.pddl").write_text(text)
+    with pytest.raises(InputError) as exc:
+        load_expert(d)
+    assert "box_can_2" in str(exc.value) and "domain.pddl" in str(exc.value)
+
+
+@pytest.mark.parametrize("edit, field", [
+    (("low: [-0.042, -0.042, 0.0295]", "low: [0.1, -0.042, 0.0295]"), "relations.box_can_1"),
+    (("box_can_1:", "box_can_3:"), "relations"),
+    (("schema: lamp_pddl.expert/1", "schema: lamp_pddl.expert/9"), "schema"),
+])
+def test_bad_expert_yaml_names_file_and_field(tmp_path, edit, field):
+    d = _copy(tmp_path)
+    y = d / "expert.yaml"
+    y.write_text(y.read_text().replace(*edit))
+    with pytest.raises(InputError) as exc:
+        load_expert(d)
+    assert exc.value.field.startswith(field) and str(y) in str(exc.value)
+
+
+def test_unknown_expert_domain_is_a_clear_error():
+    with pytest.raises(InputError, match="unknown domain"):
+        load_any_model("expert:nosuch")
+
+
+def test_packing_expert_solves_two_cans_through_the_cli(tmp_path):
+    task_file = PACKING.test_task(2, 1).save(tmp_path / "task.yaml")
+    out = tmp_path / "out"
+    assert main(["solve", "expert:packing", str(task_file), "-o", str(out), "--timeout", "120"]) == 0
+    result = json.loads((out / "result.json").read_text())
+    assert result["status"] == "solved" and result["plan_length"] == 12
+    assert (out / "plan.txt").read_text().splitlines()[0].startswith("(approach gripper1 can")
+    assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
