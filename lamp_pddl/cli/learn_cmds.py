@@ -6,13 +6,19 @@ import json
 
 
 def _cmd_learn(args: argparse.Namespace) -> int:
+    from lamp_pddl.errors import InputError
+    from lamp_pddl.learn.actions import ActionConfig
     from lamp_pddl.learn.pipeline import LearnConfig, learn, write_model
     from lamp_pddl.learn.report import render_report
 
     if args.max_demos is not None and args.max_demos < 1:
-        from lamp_pddl.errors import InputError
         raise InputError("--max-demos", f"must be >= 1, got {args.max_demos}", "pass a positive number of demos")
-    model, stats = learn(args.demos, LearnConfig(seed=args.seed, max_demos=args.max_demos), quiet=args.quiet)
+    if not 0.5 < args.precondition_fraction <= 1.0:
+        raise InputError("--precondition-fraction", f"{args.precondition_fraction} is outside (0.5, 1]",
+                         "give a fraction above 0.5 (1.0 = the paper's intersection)")
+    cfg = LearnConfig(seed=args.seed, max_demos=args.max_demos,
+                      actions=ActionConfig(precondition_fraction=args.precondition_fraction))
+    model, stats = learn(args.demos, cfg, quiet=args.quiet)
     out = write_model(model, args.output, render_report(model, stats))
     summary = {"model": str(out), "demos": stats["demos"], "successful": stats["successful"],
                "relations": sum(len(r) + 1 for r in model.regions.values()),
@@ -45,6 +51,9 @@ def add_commands(sub) -> None:
     p.add_argument("-o", "--output", required=True, help="model directory (replaced atomically)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-demos", type=int, help="use only the first N demos")
+    p.add_argument("--precondition-fraction", type=float, default=1.0,
+                   help="an atom is a precondition if it holds before this fraction of an action's "
+                        "demonstrated transitions (default 1.0: the paper's intersection)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     p.add_argument("--json", action="store_true", help="machine-readable summary")
     p.set_defaults(func=_cmd_learn)

@@ -13,7 +13,11 @@
    ``min_support`` transitions.
 4. **Effects**: the cluster's sets; an added pair relation also deletes the pair's other
    relations (they are mutually exclusive), so the action is correct from any state.
-5. **Preconditions**: the intersection of the lifted pre-states, then the paper's pruning:
+5. **Preconditions**: the atoms of at least ``precondition_fraction`` of the lifted pre-states
+   (1.0 = the paper's intersection; below it, a relation whose classifier missed in a few
+   demos -- the base stood 2 cm outside its learned "at the table" region -- is still required,
+   where the strict intersection would let the planner place a can on a table it never drove
+   to), then the paper's pruning:
    drop atoms that mention no changed object *and* whose predicate never changes in any
    demonstration (static context such as where a table stands).
 6. **Parameters** in the order they first appear in the alphanumerically sorted atoms; every
@@ -36,6 +40,8 @@ class ActionConfig:
     min_support: int = 2
     """Transitions a cluster needs to become an action (a one-off boundary flicker is noise)."""
     max_permutations: int = 5040
+    precondition_fraction: float = 1.0
+    """Fraction of a cluster's pre-states an atom must hold in to be a precondition (1.0: all)."""
 
 
 @dataclass(frozen=True)
@@ -146,9 +152,12 @@ def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: s
             continue
         add, dele = key
         changed_vars = sorted({v for _, args in add + dele for v in args})
-        pre = set(members[0])
-        for m in members[1:]:
-            pre &= set(m)
+        counts: dict[Atom, int] = {}
+        for m in members:
+            for a in set(m):
+                counts[a] = counts.get(a, 0) + 1
+        need = cfg.precondition_fraction * len(members) - 1e-9
+        pre = {a for a, c in counts.items() if c >= need}
         pre = {a for a in pre if (set(a[1]) & set(changed_vars)) or a[0] in changing_preds}
         delete = set(dele)
         for p, args in add:

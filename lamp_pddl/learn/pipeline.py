@@ -16,7 +16,7 @@ import shutil
 import sys
 import tempfile
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from lamp_pddl.dataset import Dataset
@@ -97,8 +97,8 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
         names = tuple(relation_name(pv.table.types, k) for k in range(len(pv.regions) + 1))
         families.update({n: names for n in names})
     trans = transitions(traces)
-    acfg = ActionConfig(max(cfg.actions.min_support, int(round(cfg.min_action_fraction * len(good)))),
-                        cfg.actions.max_permutations)
+    acfg = replace(cfg.actions, min_support=max(cfg.actions.min_support,
+                                                int(round(cfg.min_action_fraction * len(good)))))
     actions = invent_actions(trans, {o.name: o.type for o in objects}, vocab.none_predicates(),
                              {o.name for o in objects if o.role == ROBOT}, families, acfg,
                              frozenset(o.name for o in objects if o.role == STATIC))

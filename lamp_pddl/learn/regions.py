@@ -40,6 +40,11 @@ class RegionConfig:
     region_threshold: float = 0.05
     robot_static_threshold: float = 0.5
     """Region threshold for a robot part against static scenery (where the robot itself dwells)."""
+    robot_robot_threshold: float = 0.3
+    """Region threshold for a robot part against another (an arm pose relative to the base): only
+    configurations the robot holds in many demos (tucked, carrying) are worth a name; the reach
+    poses of single grasps and placements already come with their object relation, and naming
+    each one splits every action that passes through it into variants."""
     holding_other_regions: bool = False
     """Learn gripper regions of channel 2 (an object's pose while the gripper holds *another* one)?
     Off by default: such a region is the held object's relation to that object seen through the
@@ -164,8 +169,11 @@ def learn_regions(types: TypePair, primary: LearnerObject, secondary: LearnerObj
     counts = np.bincount(visits[:, 0], minlength=len(cells))
     critical = (counts / n_demos >= cfg.cell_threshold) & (counts >= cfg.min_demos)
     regions: list[Region] = []
-    robot_static = primary.role == ROBOT and secondary.role == STATIC
-    threshold = cfg.robot_static_threshold if robot_static else cfg.region_threshold
+    threshold = cfg.region_threshold
+    if primary.role == ROBOT and secondary.role == STATIC:
+        threshold = cfg.robot_static_threshold
+    elif primary.role == ROBOT and secondary.role == ROBOT:
+        threshold = cfg.robot_robot_threshold
     reach = None
     if primary.role != ROBOT:
         reach = float(np.linalg.norm(primary.half_extents) + np.linalg.norm(secondary.half_extents)

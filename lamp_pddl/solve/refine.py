@@ -95,6 +95,7 @@ class Refiner:
         segments: list[Segment] = []
         tries = [0] * n
         budget = self.cfg.samples_per_plan_step * n
+        later = self._needed_later(plan)
         i = 0
         while i < n:
             if self._out_of_time() or budget <= 0:
@@ -111,13 +112,14 @@ class Refiner:
                 continue
             tries[i] += 1
             self.stats.samples += 1
-            seg = self._attempt(plan[i], states[i])
+            seg = self._attempt(plan[i], states[i], later[i])
             if seg is None:
                 continue
-            if i + 1 < n and not self.applicable(plan[i + 1], seg.states[-1]):
+            if i + 1 < n and not self.rest_applicable(plan[i + 1:], seg.states[-1]):
                 # the world moved on differently from the model (driving to one can leaves the
-                # model believing another is still in reach): resampling cannot mend a wrong
-                # prediction, so stop here and let the solver replan from what is really there
+                # model believing another is still in reach, which a later step relies on):
+                # resampling cannot mend a wrong prediction, so stop here and let the solver
+                # replan from what is really there
                 self.divergence = (sum(len(x.states) for x in segments) + len(seg.states), segments + [seg],
                                    seg.states[-1])
                 self.stats.fail("next step's preconditions false in the refined state")
@@ -134,25 +136,53 @@ class Refiner:
     def _links(self, state: WorldState) -> dict[str, Pose]:
         return self.backend.forward_kinematics(np.array(state.joints))
 
-    def applicable(self, step, state: WorldState) -> bool:
-        """Do ``step``'s preconditions hold in the learned abstraction of ``state``?"""
-        atoms = self.view.abstract(state, self._links(state))
+    def rest_applicable(self, steps: list, state: WorldState) -> bool:
+        """Is the rest of the plan applicable, step after step, from the learned abstraction of
+        ``state``? (Not only the next step: a drive that leaves a can out of reach breaks the
+        pick three steps later, and refining the steps in between would be wasted.)"""
+        atoms = set(self.view.abstract(state, self._links(state)))
         body = {v: k for k, v in self.view.pddl_names().items()}
-        pre = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.preconditions}
-        return pre <= atoms
 
-    def accepted(self, step, state: WorldState) -> bool:
-        atoms = self.view.abstract(state, self._links(state))
+        def named(xs):
+            return {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in xs}
+
+        for step in steps:
+            if not named(step.preconditions) <= atoms:
+                return False
+            atoms = (atoms - named(step.delete_effects)) | named(step.add_effects)
+        return True
+
+    def _named(self, atoms) -> set:
         body = {v: k for k, v in self.view.pddl_names().items()}
-        add = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.add_effects}
-        dele = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.delete_effects}
-        return add <= atoms and not (dele & atoms)
+        return {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in atoms}
+
+    def _needed_later(self, plan: list) -> list[set]:
+        """Per step, the atoms later steps rely on that no step in between establishes."""
+        out: list[set] = [set() for _ in plan]
+        need: set = set()
+        for i in range(len(plan) - 1, -1, -1):
+            out[i] = set(need)
+            need = (need - self._named(plan[i].add_effects)) | self._named(plan[i].preconditions)
+        return out
+
+    def accepted(self, step, state: WorldState, keep: set = frozenset()) -> bool:
+        """The step's add effects hold, none of its deletes, and ``keep`` (atoms later steps
+        rely on, true before the step) still holds."""
+        atoms = self.view.abstract(state, self._links(state))
+        return (self._named(step.add_effects) | set(keep)) <= atoms and not (self._named(step.delete_effects) & atoms)
 
     # ------------------------------------------------------------------ one try
-    def _attempt(self, step, state: WorldState) -> Segment | None:
+    def _attempt(self, step, state: WorldState, later: set = frozenset()) -> Segment | None:
         self.backend.set_state(state)
+        # what the model predicts a drive leaves alone and a later step needs must survive it (a
+        # drive to the table that loses the can from reach would break the pick after it). Only
+        # for drives: an arm move carrying a can off its table changes relations the model keeps
+        # in separate steps, and a junk tail of a forbid-iterative plan may still name them.
+        keep = (later & self.view.abstract(state, self._links(state))) - self._named(step.delete_effects)
         try:
-            kind, target = self._plan_step(step, state)
+            kind, target = self._plan_step(step, state, keep)
+            if kind != "drive":
+                keep = set()
             if kind == "grasp":
                 self.backend.grasp(self.gripper, target)
                 seg = self._snapshot()
@@ -164,10 +194,10 @@ class Refiner:
                 for pose in target:
                     if self._out_of_time():
                         return None
-                    if not self._predicted(step, state, pose, kind):
+                    if not self._predicted(step, state, pose, kind, keep):
                         continue
                     seg = self._drive(pose) if kind == "drive" else self._move(pose)
-                    if seg is not None and self.accepted(step, seg.states[-1]):
+                    if seg is not None and self.accepted(step, seg.states[-1], keep):
                         return seg
                     self.backend.set_state(state)
                 self.stats.fail("no sampled pose realised the step")
@@ -175,12 +205,12 @@ class Refiner:
         except BackendError as exc:
             self.stats.fail(type(exc).__name__)
             return None
-        if not self.accepted(step, seg.states[-1]):
+        if not self.accepted(step, seg.states[-1], keep):
             self.stats.fail("abstraction after the step misses its effects")
             return None
         return seg
 
-    def _predicted(self, step, state: WorldState, pose: Pose, kind: str) -> bool:
+    def _predicted(self, step, state: WorldState, pose: Pose, kind: str, keep: set = frozenset()) -> bool:
         """Would the step's effects on the moved bodies hold with the gripper (or base) at ``pose``?
 
         The paper's interpreter for an action is the intersection of its effect relations'
@@ -210,7 +240,8 @@ class Refiner:
         add = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.add_effects if relevant(a)}
         dele = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.delete_effects
                 if relevant(a)}
-        return add <= atoms and not (dele & atoms)
+        kept = {a for a in keep if set(a[1]) & moved}
+        return (add | kept) <= atoms and not (dele & atoms)
 
     def _snapshot(self) -> Segment:
         s = self.backend.get_state()
@@ -266,38 +297,57 @@ class Refiner:
         return Segment(states, [self._links(s) for s in states])
 
     # ------------------------------------------------------------------ targets
-    def _plan_step(self, step, state: WorldState):
-        held = state.held.get(self.gripper)
+    def _region_atom(self, name: str, a: str, b: str):
+        """The learned region of relation ``name`` between bodies ``a`` and ``b`` (None for ``_0``/free)."""
+        if name.startswith("free_") or name.endswith("_0"):
+            return None
         objs = self.view.objects
+        types = (objs[self.view.index(a)].type, objs[self.view.index(b)].type)
+        k = int(name.rsplit("_", 1)[1])
+        regions = self.view.model.regions.get(types, ())
+        if not (1 <= k <= len(regions)) or relation_name(types, k) != name:
+            return None
+        return regions[k - 1]
+
+    def _plan_step(self, step, state: WorldState, keep: set = frozenset()):
+        """What the step does: grasp, release, a drive or an arm move, with candidate targets.
+
+        Candidates come from every region the step must reach (and, for a drive, every base
+        region it must keep, such as "the can is still in reach"), interleaved so that each
+        region's samples are tried early; :meth:`_predicted` keeps those in the intersection.
+        """
+        held = state.held.get(self.gripper)
         body = {v: k for k, v in self.view.pddl_names().items()}
         region_atoms = []
         for atom in sorted(step.add_effects, key=lambda a: a.pddl()):
-            name = atom.predicate.name
-            if name.startswith("free_") or name.endswith("_0") or len(atom.objects) != 2:
+            if len(atom.objects) != 2:
                 continue
             a, b = (body[o.name] for o in atom.objects)
-            types = (objs[self.view.index(a)].type, objs[self.view.index(b)].type)
-            k = int(name.rsplit("_", 1)[1])
-            regions = self.view.model.regions.get(types, ())
-            if not (1 <= k <= len(regions)) or relation_name(types, k) != name:
+            region = self._region_atom(atom.predicate.name, a, b)
+            if region is None:
                 continue
-            region = regions[k - 1]
             if a == self.gripper and region.channel == 1 and held is None:
                 return "grasp", b
             if a == self.gripper and region.channel == 0 and held == b:
                 return "release", b
             region_atoms.append((a, b, region))
-        for a, b, region in region_atoms:
-            if self._is_base(a) and b not in (self.gripper, held):
-                poses = self._base_targets(a, b, region, state)
-                if poses:
-                    return "drive", poses
-                continue
-            poses = self._region_targets(a, b, region, state, held)
+        drives = [(a, b, r) for a, b, r in region_atoms if self._is_base(a) and b not in (self.gripper, held)]
+        if drives:
+            for name, args in sorted(keep):
+                if len(args) != 2:
+                    continue
+                a, b = args
+                if self._is_base(a) and b not in (self.gripper, held):
+                    region = self._region_atom(name, a, b)
+                    if region is not None and (a, b, region) not in drives:
+                        drives.append((a, b, region))
+            poses = _interleave([self._base_targets(a, b, r, state) for a, b, r in drives])
             if poses:
-                return "move", poses
-        if region_atoms:  # the step must reach a region, and no sample of it is usable here
-            return "move", []
+                return "drive", poses
+        moves = [self._region_targets(a, b, r, state, held) for a, b, r in region_atoms
+                 if not (self._is_base(a) and b not in (self.gripper, held))]
+        if region_atoms:  # the step must reach a region (no usable sample: an empty list)
+            return "move", _interleave(moves)
         return "move", self._leave_targets(state)
 
     def _is_base(self, name: str) -> bool:
@@ -408,3 +458,11 @@ class Refiner:
             d = np.array([self.rng.uniform(-0.08, 0.08), self.rng.uniform(-0.08, 0.08), self.rng.uniform(0.03, 0.15)])
             out.append(Pose(tuple(np.array(g.position) + d), g.quaternion))
         return out
+
+
+def _interleave(lists: list[list]) -> list:
+    """Round-robin merge: the first of each list, then the second of each, ..."""
+    out = []
+    for i in range(max((len(x) for x in lists), default=0)):
+        out += [x[i] for x in lists if i < len(x)]
+    return out

@@ -79,3 +79,26 @@ def test_one_off_transitions_are_not_actions():
     odd = [Transition(0, 1, frozenset({("table_can_1", ("table", "cup1"))}),
                       frozenset({("table_can_0", ("table", "cup1"))}))]
     assert invent_actions(odd, TYPES, NONE, ROBOT, FAMILIES, ActionConfig(min_support=2), STATIC) == []
+
+
+def _learn_with_a_missed_classification(fraction: float):
+    """Five demos of the pick; in one the classifier missed "base at the table" before the lift."""
+    traces = []
+    for d in range(5):
+        cup, other = ("cup1", "cup2") if d % 2 == 0 else ("cup2", "cup1")
+        states = _trace(cup, other)
+        if d == 4:
+            states = [s - {("base_table_1", ("base", "table"))} | {("base_table_0", ("base", "table"))}
+                      for s in states]
+        traces.append((d, [0, 1, 2, 3], states))
+    return _by_add(invent_actions(transitions(traces), TYPES, NONE, ROBOT, FAMILIES,
+                                  ActionConfig(min_support=2, precondition_fraction=fraction), STATIC))
+
+
+def test_soft_intersection_keeps_a_precondition_that_one_demo_missed():
+    lift = (("table_can_0", ("table_p1", "can_p1")),)
+    strict = _learn_with_a_missed_classification(1.0)[lift]
+    soft = _learn_with_a_missed_classification(0.8)[lift]
+    assert ("base_table_1", ("base", "table")) not in _names(strict.preconditions)
+    assert ("base_table_1", ("base", "table")) in _names(soft.preconditions)
+    assert ("base_table_0", ("base", "table")) not in _names(soft.preconditions)  # 1 of 5 is below 0.8

@@ -61,3 +61,21 @@ def test_symmetry_folding_keeps_a_ring_shaped_grasp_region_one_relation():
     unfolded = learn_regions(("can", "probe"), plain, probe, pair_features(plain, probe, zeros, ident, pos, quat),
                              demos, ch, 40, RegionConfig())
     assert len(unfolded) != 1 or unfolded[0].support < 1.0  # without folding the ring falls apart
+
+
+def test_an_arm_pose_seen_in_few_demos_is_not_a_relation_of_two_robot_parts():
+    """Base-gripper rest poses: "tucked" in all 12 demos, one reach pose in 3 of them."""
+    from lamp_pddl.learn.objects import ROBOT
+
+    base, gripper = (LearnerObject(n, n, ROBOT, (0.0, 0.0, 0.0)) for n in ("base", "gripper"))
+    rng = np.random.default_rng(0)
+    tucked = np.tile([0.1, 0.15, 0.77, 1, 0, 0, 0, 1, 0], (36, 1)) + rng.normal(0, 1e-3, (36, 9))
+    reach = np.tile([0.8, -0.1, 0.76, 0, 0, 1, 0, 1, 0], (9, 1)) + rng.normal(0, 1e-3, (9, 9))
+    feats = np.concatenate([tucked, reach])
+    demos = np.concatenate([np.repeat(np.arange(12), 3), np.repeat([0, 1, 2], 3)])
+    channels = np.full(len(feats), -1, np.int8)
+    default = learn_regions(("base", "gripper"), base, gripper, feats, demos, channels, 12)
+    loose = learn_regions(("base", "gripper"), base, gripper, feats, demos, channels, 12,
+                          RegionConfig(robot_robot_threshold=0.1))
+    assert [round(r.support, 2) for r in default] == [1.0]
+    assert sorted(round(r.support, 2) for r in loose) == [0.25, 1.0]

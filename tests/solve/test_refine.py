@@ -1,0 +1,53 @@
+"""Refiner bookkeeping on the packing expert model: what later steps need, and divergence detection."""
+import numpy as np
+import pytest
+
+from lamp_pddl.domains import get_domain
+from lamp_pddl.expert import load_any_model
+from lamp_pddl.registry import create_backend
+from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.goals import transcribe
+from lamp_pddl.solve.refine import Refiner, _interleave
+
+
+@pytest.fixture(scope="module")
+def setup():
+    model = load_any_model("expert:packing")
+    task = get_domain("packing").test_task(2, 0)
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    domain, problem = view.problem("t", view.abstract(task.initial, links),
+                                   transcribe(view, task, links, np.random.default_rng(0)))
+    ops = {op.name: op for op in domain.operators}
+    objs = {o.name: o for o in problem.all_objects}
+
+    def step(name, *args):
+        return ops[name].ground([objs[a] for a in args], domain.types)
+
+    plan = [step("approach", "gripper1", "can1", "table1"), step("grasp", "gripper1", "can1", "table1"),
+            step("lift", "gripper1", "can1", "table1"), step("place", "gripper1", "can1", "table1", "box1"),
+            step("release", "gripper1", "can1", "box1"), step("retreat", "gripper1", "can1", "box1")]
+    return Refiner(b, view), task, plan
+
+
+def test_needed_later_excludes_what_an_intermediate_step_establishes(setup):
+    refiner, _, plan = setup
+    later = refiner._needed_later(plan)
+    assert later[-1] == set()
+    # the place needs the can off the table: the lift (step 2) establishes it, so the steps
+    # before the lift need not keep it, while the grasp's "table_can_1" is needed by the lift
+    assert ("table_can_0", ("table", "can1")) in later[2] and ("table_can_0", ("table", "can1")) not in later[1]
+    assert ("table_can_1", ("table", "can1")) in later[1] and ("table_can_1", ("table", "can1")) not in later[2]
+
+
+def test_the_rest_of_a_plan_is_applicable_from_the_start_and_not_once_a_step_is_skipped(setup):
+    refiner, task, plan = setup
+    assert refiner.rest_applicable(plan, task.initial)
+    assert not refiner.rest_applicable(plan[1:], task.initial)  # grasp without the approach
+
+
+def test_interleave_takes_each_list_in_turn():
+    assert _interleave([[1, 2, 3], ["a"], [], ["b", "c"]]) == [1, "a", "b", 2, "c", 3]
+    assert _interleave([]) == []
