@@ -16,10 +16,11 @@ For each plan step (paper App. F, STAMP-style):
 A step is accepted when the learned abstraction of the new state contains the step's add effects
 and none of its delete effects. Each step gets ``samples_per_step`` tries; when they run out the
 refiner backtracks to the previous step's next sample; ``None`` means the plan has no refinement
-within the budget. When a refined step leaves the world where the *next* step's preconditions do
-not hold (the learned effects missed a side effect), refinement stops and reports the
-divergence, so the solver can replan from the abstraction of the real state. Every motion comes
-from the backend's motion planner.
+within the budget. When a refined step leaves the world where the *rest of the plan* no longer
+applies (the learned effects missed a side effect), refinement stops and reports the
+divergence, so the solver can replan from the abstraction of the real state. A drive must keep
+what later steps need from the base. Candidate targets come from
+:mod:`lamp_pddl.solve.targets`. Every motion comes from the backend's motion planner.
 """
 from __future__ import annotations
 
@@ -31,11 +32,9 @@ import numpy as np
 from lamp_pddl.backend import IKConfig, MotionConfig
 from lamp_pddl.errors import BackendError
 from lamp_pddl.geometry import Pose
-from lamp_pddl.learn.objects import ROBOT
-from lamp_pddl.learn.relations import relation_name
-from lamp_pddl.learn.relposes import features_to_pose, unfold_primary
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.targets import TargetSampler
 
 
 @dataclass(frozen=True)
@@ -75,7 +74,7 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner:
+class Refiner(TargetSampler):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig()):
         self.backend = backend
         self.view = view
@@ -295,174 +294,3 @@ class Refiner:
         states = b.path_states(path)[1:] or [b.get_state()]
         b.move_to(path[-1])
         return Segment(states, [self._links(s) for s in states])
-
-    # ------------------------------------------------------------------ targets
-    def _region_atom(self, name: str, a: str, b: str):
-        """The learned region of relation ``name`` between bodies ``a`` and ``b`` (None for ``_0``/free)."""
-        if name.startswith("free_") or name.endswith("_0"):
-            return None
-        objs = self.view.objects
-        types = (objs[self.view.index(a)].type, objs[self.view.index(b)].type)
-        k = int(name.rsplit("_", 1)[1])
-        regions = self.view.model.regions.get(types, ())
-        if not (1 <= k <= len(regions)) or relation_name(types, k) != name:
-            return None
-        return regions[k - 1]
-
-    def _plan_step(self, step, state: WorldState, keep: set = frozenset()):
-        """What the step does: grasp, release, a drive or an arm move, with candidate targets.
-
-        Candidates come from every region the step must reach (and, for a drive, every base
-        region it must keep, such as "the can is still in reach"), interleaved so that each
-        region's samples are tried early; :meth:`_predicted` keeps those in the intersection.
-        """
-        held = state.held.get(self.gripper)
-        body = {v: k for k, v in self.view.pddl_names().items()}
-        region_atoms = []
-        for atom in sorted(step.add_effects, key=lambda a: a.pddl()):
-            if len(atom.objects) != 2:
-                continue
-            a, b = (body[o.name] for o in atom.objects)
-            region = self._region_atom(atom.predicate.name, a, b)
-            if region is None:
-                continue
-            if a == self.gripper and region.channel == 1 and held is None:
-                return "grasp", b
-            if a == self.gripper and region.channel == 0 and held == b:
-                return "release", b
-            region_atoms.append((a, b, region))
-        drives = [(a, b, r) for a, b, r in region_atoms if self._is_base(a) and b not in (self.gripper, held)]
-        if drives:
-            for name, args in sorted(keep):
-                if len(args) != 2:
-                    continue
-                a, b = args
-                if self._is_base(a) and b not in (self.gripper, held):
-                    region = self._region_atom(name, a, b)
-                    if region is not None and (a, b, region) not in drives:
-                        drives.append((a, b, region))
-            poses = _interleave([self._base_targets(a, b, r, state) for a, b, r in drives])
-            if poses:
-                return "drive", poses
-        moves = [self._region_targets(a, b, r, state, held) for a, b, r in region_atoms
-                 if not (self._is_base(a) and b not in (self.gripper, held))]
-        if region_atoms:  # the step must reach a region (no usable sample: an empty list)
-            return "move", _interleave(moves)
-        return "move", self._leave_targets(state)
-
-    def _is_base(self, name: str) -> bool:
-        o = self.view.objects[self.view.index(name)]
-        return o.role == ROBOT and name != self.gripper
-
-    def _base_targets(self, a: str, b: str, region, state: WorldState) -> list[Pose]:
-        """Base poses putting ``b`` in the base's region (the arm keeps its configuration)."""
-        world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
-        return [world[b] @ rel.inverse() for rel in self._sample_relative(a, b, region, self.cfg.candidates)]
-
-    def _sample_relative(self, a: str, b: str, region, n: int) -> list[Pose]:
-        oa, ob = self.view.objects[self.view.index(a)], self.view.objects[self.view.index(b)]
-        pos, quat = features_to_pose(ob, region.sample(n, self.rng), self.rng)
-        pos, quat = unfold_primary(oa, pos, quat, self.rng)
-        return [Pose.normalized(p, q) for p, q in zip(pos, quat)]
-
-    def _region_targets(self, a: str, b: str, region, state: WorldState, held: str | None) -> list[Pose]:
-        """Gripper poses realising ``b``'s pose relative to ``a`` in ``region``, best first."""
-        links = self._links(state)
-        world = {**state.poses, **links, **{f.name: f.pose for f in self.view.scene.fixed}}
-        g = links[self.gripper]
-        n = self.cfg.candidates
-        if self._is_base(a) and b == self.gripper:  # e.g. the arm tucked relative to the base
-            return [world[a] @ rel for rel in self._sample_relative(a, b, region, n)]
-        if self._is_base(a) and held is not None and b == held:  # the held object carried relative to the base
-            grasp = g.inverse() @ world[held]
-            return [world[a] @ rel @ grasp.inverse() for rel in self._spins(b, self._sample_relative(a, b, region, n))]
-        if a == self.gripper and b != held:
-            return [world[b] @ rel.inverse() for rel in self._sample_relative(a, b, region, n)][: self.cfg.candidates]
-        if held is not None and b == held and self._stays(a, held):
-            grasp = g.inverse() @ world[held]
-            rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
-            rels = [rel for rel in rels if not self._overlaps(a, b, rel, world)][: self.cfg.placements]
-            return [world[a] @ rel @ grasp.inverse() for rel in self._spins(b, rels)]
-        if held is not None and a == held and self._stays(b, held):
-            grasp = g.inverse() @ world[held]
-            return [world[b] @ rel.inverse() @ grasp.inverse() for rel in self._sample_relative(a, b, region, n)]
-        return []
-
-    def _stays(self, name: str, held: str | None) -> bool:
-        o = self.view.objects[self.view.index(name)]
-        return o.role != ROBOT and name != held
-
-    def _spins(self, b: str, rels: list[Pose]) -> list[Pose]:
-        """Each placement turned about ``b``'s symmetry axis (a can looks the same at any turn, but
-        the hand holding it does not: in a full box only some turns leave room for the fingers)."""
-        ob = self.view.objects[self.view.index(b)]
-        if ob.symmetry_axis is None:
-            return rels
-        n = ob.symmetry_order or self.cfg.spins
-        axis = np.zeros(3)
-        axis["xyz".index(ob.symmetry_axis)] = 1.0
-        turns = [Pose((0, 0, 0), tuple(np.append(axis * np.sin(np.pi * k / n), np.cos(np.pi * k / n))))
-                 for k in range(n)]
-        return [rel @ t for rel in rels for t in turns]
-
-    def _overlaps(self, a: str, b: str, rel: Pose, world: dict[str, Pose]) -> bool:
-        """Would ``b`` at ``rel`` (in ``a``'s frame) overlap a body of its own type? (skips hopeless IK)"""
-        ob = self.view.objects[self.view.index(b)]
-        p = (world[a] @ rel).position
-        for o in self.view.objects:
-            if o.type == ob.type and o.name != b and o.name in world:
-                q = world[o.name].position
-                if np.hypot(p[0] - q[0], p[1] - q[1]) < 2 * ob.radius - 1e-3 and abs(p[2] - q[2]) < 2 * ob.half_extents[2]:
-                    return True
-        return False
-
-    def _rank_by_room(self, a: str, b: str, region, rels: list[Pose], world: dict[str, Pose]) -> list[Pose]:
-        """Placements of ``b`` relative to ``a``, most room left for further ``b``-type bodies first.
-
-        Room = how many more bodies fit after the placement: the region's own samples (probes)
-        farther than two radii from every body already there and from the candidate, packed
-        greedily from the region's rim inwards. Ties go to candidates nearer the rim.
-        """
-        ob = self.view.objects[self.view.index(b)]
-        ta_inv = world[a].inverse()
-        occupied = np.array([(ta_inv @ world[o.name]).position for o in self.view.objects
-                             if o.type == ob.type and o.name != b and o.name in world]).reshape(-1, 3)
-        probes = np.array([r.position for r in self._sample_relative(a, b, region, 192)])
-        centre = probes.mean(axis=0)
-        probes = probes[np.argsort(-np.linalg.norm(probes[:, :2] - centre[:2], axis=1))]
-        clear, tall = 2.0 * ob.radius, 2.0 * ob.half_extents[2]
-
-        def apart(p, q):  # (P,), True where p[i] and q do not overlap
-            return (np.linalg.norm(p[:, :2] - q[None, :2], axis=1) >= clear) | (np.abs(p[:, 2] - q[2]) >= tall)
-
-        base_free = np.ones(len(probes), dtype=bool)
-        for o in occupied:
-            base_free &= apart(probes, o)
-        scores = []
-        for r in rels:
-            c = np.array(r.position)
-            free = base_free & apart(probes, c)
-            count = 0
-            for i in np.flatnonzero(free):
-                if free[i]:
-                    count += 1
-                    free &= apart(probes, probes[i])
-            scores.append((count, float(np.linalg.norm(c[:2] - centre[:2]))))
-        order = sorted(range(len(rels)), key=lambda i: (-scores[i][0], -scores[i][1], i))
-        return [rels[i] for i in order]
-
-    def _leave_targets(self, state: WorldState) -> list[Pose]:
-        g = self._links(state)[self.gripper]
-        out = []
-        for _ in range(self.cfg.candidates):
-            d = np.array([self.rng.uniform(-0.08, 0.08), self.rng.uniform(-0.08, 0.08), self.rng.uniform(0.03, 0.15)])
-            out.append(Pose(tuple(np.array(g.position) + d), g.quaternion))
-        return out
-
-
-def _interleave(lists: list[list]) -> list:
-    """Round-robin merge: the first of each list, then the second of each, ..."""
-    out = []
-    for i in range(max((len(x) for x in lists), default=0)):
-        out += [x[i] for x in lists if i < len(x)]
-    return out

@@ -7,7 +7,8 @@ from lamp_pddl.expert import load_any_model
 from lamp_pddl.registry import create_backend
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
-from lamp_pddl.solve.refine import Refiner, _interleave
+from lamp_pddl.solve.refine import Refiner
+from lamp_pddl.solve.targets import _interleave
 
 
 @pytest.fixture(scope="module")
