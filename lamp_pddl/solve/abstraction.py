@@ -53,7 +53,21 @@ class TaskView:
 
     def abstract(self, state: WorldState, links: dict[str, Pose]) -> frozenset[Atom]:
         poses, held = self.poses(state, links)
-        return self.vocabulary.state(poses, held)
+        return self.vocabulary.state(poses, held) | self.vacuous_free()
+
+    def vacuous_free(self) -> frozenset[Atom]:
+        """``free_t1_t2_k(x)`` for type pairs the scene has no ``t2`` of: region k of x has room
+        for another ``t2``, since none is there. (A dinner task with bowls only must still meet a
+        learned precondition "the base has room for a glass", true in every demonstration.)"""
+        from lamp_pddl.learn.relations import free_name
+
+        present = {pv.table.types for pv in self.vocabulary.pairs}
+        by_type: dict[str, list[str]] = {}
+        for o in self.objects:
+            by_type.setdefault(o.type, []).append(o.name)
+        return frozenset((free_name(t, k), (x,)) for t in self.model.free_pairs if t not in present
+                         and t[1] not in by_type for x in by_type.get(t[0], ())
+                         for k in range(1, len(self.model.regions[t]) + 1))
 
     # ------------------------------------------------------------------ PDDL
     def pddl_names(self) -> dict[str, str]:

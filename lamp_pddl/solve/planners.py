@@ -141,7 +141,12 @@ class OneshotPlanner:
                     raise PlannerTimeout(f"{self.engine} found no plan within {timeout:.0f} s")
                 return
             up_problem = to_up(domain, problem) if not found else forbid_plans(domain, problem, found)
-            plan = self._solve(up_problem, left)
+            try:
+                plan = self._solve(up_problem, left)
+            except PlannerTimeout:
+                if not found:
+                    raise
+                return  # out of time for further plans: the ones found stand
             if plan is None:
                 return
             ops = plan_from_up(plan, domain, problem) if not found else _strip(plan, domain, problem)

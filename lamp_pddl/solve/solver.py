@@ -82,6 +82,22 @@ def relaxation_order(model, domain) -> list[str]:
     return sorted(used, key=lambda p: (p.startswith("free_"), support.get(p, 1.0), p))
 
 
+def task_problem(model, task, backend, seed: int = 0):
+    """The task through the model: ``(view, domain, problem, unreachable goal atoms)``.
+
+    ``backend`` has the task's scene loaded. Goal relations that no action adds and that are
+    false initially are left out of the problem (and returned) for the geometric goal check.
+    """
+    view = TaskView.create(model, task.scene, tuple(backend.link_frames), tuple(backend.grippers))
+    links = backend.forward_kinematics(np.array(task.initial.joints))
+    init = view.abstract(task.initial, links)
+    goal = transcribe(view, task, links, np.random.default_rng(seed))
+    addable = {p for a in model.actions for p, _ in a.add_effects}
+    unreachable = sorted(g for g in goal if g[0] not in addable and g not in init)
+    domain, problem = view.problem(task.name.replace(" ", "_") or "task", init, frozenset(goal) - set(unreachable))
+    return view, domain, problem, unreachable
+
+
 class Solver:
     def __init__(self, model, planner, backend: str = "pinocchio", config: SolveConfig = SolveConfig()):
         self.model = model
@@ -98,14 +114,7 @@ class Solver:
         backend.load(task.scene)
         backend.set_state(task.initial)
         n_objects = len([m for m in task.scene.movable if type(m.shape).__name__ != "Marker"])
-        view = TaskView.create(self.model, task.scene, tuple(backend.link_frames), tuple(backend.grippers))
-        links = backend.forward_kinematics(np.array(task.initial.joints))
-        init = view.abstract(task.initial, links)
-        goal = transcribe(view, task, links, np.random.default_rng(cfg.seed))
-        addable = {p for a in self.model.actions for p, _ in a.add_effects}
-        unreachable = sorted(g for g in goal if g[0] not in addable and g not in init)
-        goal = frozenset(goal) - set(unreachable)
-        domain, problem = view.problem(task.name.replace(" ", "_") or "task", init, goal)
+        view, domain, problem, unreachable = task_problem(self.model, task, backend, cfg.seed)
         times["abstraction"] = time.monotonic() - t0
         result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem,
                              dropped_goals=tuple(f"({p} {' '.join(args)})" for p, args in unreachable))

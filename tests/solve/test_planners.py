@@ -133,3 +133,27 @@ def test_run_killable_kills_the_child_at_the_timeout():
     t0 = time.monotonic()
     code, _, _ = run_killable([sys.executable, "-c", "import time; time.sleep(30)"], 1.0)
     assert code is None and time.monotonic() - t0 < 5
+
+
+def test_oneshot_keeps_the_plans_found_when_a_later_search_runs_out_of_time(monkeypatch):
+    calls = []
+    real = OneshotPlanner._solve
+
+    def solve_then_time_out(self, up_problem, timeout):
+        calls.append(timeout)
+        if len(calls) > 2:
+            raise PlannerTimeout("fast-downward found no plan within 1 s")
+        return real(self, up_problem, timeout)
+
+    monkeypatch.setattr(OneshotPlanner, "_solve", solve_then_time_out)
+    plans = list(OneshotPlanner().plans(DOMAIN, PROBLEM, 5, 60))
+    assert len(plans) == 2 and plans[0] != plans[1]
+
+
+def test_oneshot_times_out_when_the_first_search_does(monkeypatch):
+    def time_out(self, up_problem, timeout):
+        raise PlannerTimeout("fast-downward found no plan within 1 s")
+
+    monkeypatch.setattr(OneshotPlanner, "_solve", time_out)
+    with pytest.raises(PlannerTimeout):
+        list(OneshotPlanner().plans(DOMAIN, PROBLEM, 5, 60))
