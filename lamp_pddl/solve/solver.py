@@ -35,6 +35,8 @@ class SolveConfig:
     max_relaxations: int = 6
     max_replans: int = 24
     replan_k: int = 3
+    min_plan_share: float = 0.25
+    """Least fraction of the remaining time a plan gets for its refinement."""
     refine: RefineConfig = field(default_factory=RefineConfig)
 
 
@@ -133,8 +135,10 @@ class Solver:
                     found_any = True
                     result.plans_tried += 1
                     t = time.monotonic()
-                    # an equal share of the remaining time for this plan and each one still to come
-                    share = (deadline - t) / max(1, cfg.k - result.plans_tried + 1)
+                    # an equal share of the remaining time for this plan and each one still to come,
+                    # but never less than min_plan_share of it: further plans mostly repeat the
+                    # first one's prefix, and a plan cut off mid-refinement wastes what it sampled
+                    share = (deadline - t) * max(1.0 / max(1, cfg.k - result.plans_tried + 1), cfg.min_plan_share)
                     ctx = _Context(view, planning_domain, problem, refiner, min(deadline, t + share), backend)
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
                     times["refinement"] += time.monotonic() - t
