@@ -8,7 +8,6 @@ from lamp_pddl.registry import create_backend
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.refine import Refiner
-from lamp_pddl.solve.targets import _interleave
 
 
 @pytest.fixture(scope="module")
@@ -47,8 +46,3 @@ def test_the_rest_of_a_plan_is_applicable_from_the_start_and_not_once_a_step_is_
     refiner, task, plan = setup
     assert refiner.rest_applicable(plan, task.initial)
     assert not refiner.rest_applicable(plan[1:], task.initial)  # grasp without the approach
-
-
-def test_interleave_takes_each_list_in_turn():
-    assert _interleave([[1, 2, 3], ["a"], [], ["b", "c"]]) == [1, "a", "b", 2, "c", 3]
-    assert _interleave([]) == []
