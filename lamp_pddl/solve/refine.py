@@ -83,6 +83,8 @@ class Refiner(TargetSampler):
         self.rng = np.random.default_rng(cfg.seed)
         self.gripper = backend.grippers[0]
         self.divergence: tuple[int, list[Segment], WorldState] | None = None
+        self._body = {v: k for k, v in view.pddl_names().items()}
+        """PDDL object name -> body name (plan steps name PDDL objects, abstractions bodies)."""
 
     # ------------------------------------------------------------------ search
     def refine(self, plan: list, start: WorldState, deadline: float | None = None) -> list[Segment] | None:
@@ -140,20 +142,15 @@ class Refiner(TargetSampler):
         ``state``? (Not only the next step: a drive that leaves a can out of reach breaks the
         pick three steps later, and refining the steps in between would be wasted.)"""
         atoms = set(self.view.abstract(state, self._links(state)))
-        body = {v: k for k, v in self.view.pddl_names().items()}
-
-        def named(xs):
-            return {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in xs}
-
         for step in steps:
-            if not named(step.preconditions) <= atoms:
+            if not self._named(step.preconditions) <= atoms:
                 return False
-            atoms = (atoms - named(step.delete_effects)) | named(step.add_effects)
+            atoms = (atoms - self._named(step.delete_effects)) | self._named(step.add_effects)
         return True
 
     def _named(self, atoms) -> set:
-        body = {v: k for k, v in self.view.pddl_names().items()}
-        return {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in atoms}
+        """Ground atoms of a plan step as abstraction atoms (over body names)."""
+        return {(a.predicate.name, tuple(self._body[o.name] for o in a.objects)) for a in atoms}
 
     def _needed_later(self, plan: list) -> list[set]:
         """Per step, the atoms later steps rely on that no step in between establishes."""
@@ -231,14 +228,8 @@ class Refiner(TargetSampler):
             poses[held] = links[self.gripper] @ grasp
         moved = {n for n in links if n in self.view.vocabulary.index} | ({held} if held else set())
         atoms = self.view.abstract(WorldState(poses, state.joints, state.held), links)
-        body = {v: k for k, v in self.view.pddl_names().items()}
-
-        def relevant(a):
-            return {body[o.name] for o in a.objects} & moved
-
-        add = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.add_effects if relevant(a)}
-        dele = {(a.predicate.name, tuple(body[o.name] for o in a.objects)) for a in step.delete_effects
-                if relevant(a)}
+        add = {a for a in self._named(step.add_effects) if set(a[1]) & moved}
+        dele = {a for a in self._named(step.delete_effects) if set(a[1]) & moved}
         kept = {a for a in keep if set(a[1]) & moved}
         return (add | kept) <= atoms and not (dele & atoms)
 

@@ -4,8 +4,8 @@
 motion (grasp, release, drive, arm move) and candidate poses, best first: region samples
 composed with the reference body's pose (the grasp transform kept while holding), spins of
 symmetric held objects, placements ranked by the room they leave, and "leave" targets for
-steps that only exit regions. It needs ``view``, ``cfg``, ``rng``, ``gripper`` and ``_links``
-from the class it is mixed into (:class:`~lamp_pddl.solve.refine.Refiner`).
+steps that only exit regions. It needs ``view``, ``cfg``, ``rng``, ``gripper``, ``_body`` and
+``_links`` from the class it is mixed into (:class:`~lamp_pddl.solve.refine.Refiner`).
 """
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ class TargetSampler:
         region's samples are tried early; :meth:`_predicted` keeps those in the intersection.
         """
         held = state.held.get(self.gripper)
-        body = {v: k for k, v in self.view.pddl_names().items()}
+        body = self._body
         region_atoms = []
         for atom in sorted(step.add_effects, key=lambda a: a.pddl()):
             if len(atom.objects) != 2:
