@@ -137,8 +137,10 @@ def load_expert(directory: str | Path):
     from lamp_pddl.learn.objects import type_order
 
     order = type_order(tuple(objects.values()))
+    holding = tuple(sorted((p.types[0].name, p.types[1].name) for p in domain.predicates
+                           if p.name.startswith("holding_")))
     return LearnedModel(domain.name, types, order, regions, _actions(domain), _free_pairs(regions, objects),
-                        {"expert": str(directory)})
+                        {"expert": str(directory)}, holding)
 
 
 def _field(spec: dict, key: str, kind: type, path: Path):
@@ -222,6 +224,13 @@ def _free_pairs(regions: dict, objects: dict) -> tuple:
 def _check_predicates(domain, regions: dict, objects: dict, path: Path) -> None:
     free = set(_free_pairs(regions, objects))
     for p in domain.predicates:
+        if p.name.startswith("holding_"):
+            types = tuple(t.name for t in p.types)
+            if len(types) != 2 or p.name != f"holding_{types[0]}_{types[1]}" or types not in regions \
+                    or any(r.channel < 0 for r in regions[types]):
+                raise InputError(f"predicate {p.name}", "a holding relation is holding_t1_t2 over (t1, t2) for a "
+                                 "gripper pair with regions in expert.yaml", "rename it or fix its types", str(path))
+            continue
         m = _NAME.match(p.name)
         types = (m.group(2), m.group(3)) if m else None
         k = int(m.group(4)) if m else -1

@@ -80,6 +80,29 @@ def test_a_predicate_without_a_region_is_refused_naming_the_file(tmp_path):
     assert "box_can_2" in str(exc.value) and "domain.pddl" in str(exc.value)
 
 
+def test_an_expert_domain_may_use_holding_relations_over_a_gripper_pair(tmp_path):
+    d = _copy(tmp_path)
+    pddl = (d / "domain.pddl").read_text()
+    (d / "domain.pddl").write_text(pddl.replace("(free_gripper_can_1 ?g - gripper)",
+                                                "(holding_gripper_can ?g - gripper ?c - can) (free_gripper_can_1 ?g - gripper)"))
+    model = load_expert(d)
+    assert model.holding_pairs == (("gripper", "can"),)
+    task = get_domain("packing").test_task(1, 0)
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    state = task.initial
+    links = b.forward_kinematics(np.array(state.joints))
+    assert not any(p == "holding_gripper_can" for p, _ in view.abstract(state, links))
+    held = type(state)(state.poses, state.joints, {"gripper": "can1"})
+    assert ("holding_gripper_can", ("gripper", "can1")) in view.abstract(held, links)
+    # over a pair that is not a gripper pair it is refused
+    (d / "domain.pddl").write_text(pddl.replace("(free_gripper_can_1 ?g - gripper)",
+                                                "(holding_box_can ?b - box ?c - can) (free_gripper_can_1 ?g - gripper)"))
+    with pytest.raises(InputError, match="holding_box_can"):
+        load_expert(d)
+
+
 @pytest.mark.parametrize("edit, field", [
     (("low: [-0.042, -0.042, 0.0295]", "low: [0.1, -0.042, 0.0295]"), "relations.box_can_1"),
     (("box_can_1:", "box_can_3:"), "relations"),

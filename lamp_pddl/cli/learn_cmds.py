@@ -17,19 +17,22 @@ def _cmd_learn(args: argparse.Namespace) -> int:
         raise InputError("--precondition-fraction", f"{args.precondition_fraction} is outside (0.5, 1]",
                          "give a fraction above 0.5 (1.0 = the paper's intersection)")
     cfg = LearnConfig(seed=args.seed, max_demos=args.max_demos,
-                      actions=ActionConfig(precondition_fraction=args.precondition_fraction))
+                      actions=ActionConfig(precondition_fraction=args.precondition_fraction),
+                      holding_relations=not args.no_holding)
     model, stats = learn(args.demos, cfg, quiet=args.quiet)
     out = write_model(model, args.output, render_report(model, stats))
     summary = {"model": str(out), "demos": stats["demos"], "successful": stats["successful"],
                "relations": sum(len(r) + 1 for r in model.regions.values()),
                "free_relations": sum(len(model.regions[t]) for t in model.free_pairs),
+               "holding_relations": len(model.holding_pairs),
                "actions": len(model.actions), "seconds": round(sum(stats["times"].values()), 2)}
     if args.json:
         print(json.dumps(summary, indent=2))
     elif not args.quiet:
         print(f"model      {summary['model']} (domain.pddl, model.json, regions.npz, report.md)")
         print(f"demos      {summary['demos']} ({summary['successful']} successful, learned from)")
-        print(f"relations  {summary['relations']} pair relations, {summary['free_relations']} free-volume")
+        print(f"relations  {summary['relations']} pair relations, {summary['free_relations']} free-volume, "
+              f"{summary['holding_relations']} holding")
         print(f"actions    {summary['actions']}")
         print(f"seconds    {summary['seconds']}")
     return 0
@@ -54,6 +57,8 @@ def add_commands(sub) -> None:
     p.add_argument("--precondition-fraction", type=float, default=1.0,
                    help="an atom is a precondition if it holds before this fraction of an action's "
                         "demonstrated transitions (default 1.0: the paper's intersection)")
+    p.add_argument("--no-holding", action="store_true",
+                   help="invent no holding_<gripper>_<type> relations from the recorded grasp (the paper's vocabulary)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     p.add_argument("--json", action="store_true", help="machine-readable summary")
     p.set_defaults(func=_cmd_learn)

@@ -4,7 +4,8 @@ A model directory holds::
 
     domain.pddl     the typed PDDL domain, written through unified-planning's PDDLWriter
     model.json      schema, domain name, types, type order, relations (type pair, channel,
-                    threshold, support), actions, the learning configuration
+                    threshold, support), free and holding pairs, actions, the learning
+                    configuration (a model without ``holding_pairs`` has none)
     regions.npz     every region's mixture parameters and stored samples (allow_pickle=False)
     report.md       what was invented, in words, and how long each stage took
 
@@ -26,7 +27,7 @@ from lamp_pddl.files import read_mapping
 from lamp_pddl.learn.actions import InventedAction
 from lamp_pddl.learn.objects import LearnerObject
 from lamp_pddl.learn.regions import Region
-from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, free_name, relation_name
+from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, free_name, holding_name, relation_name
 from lamp_pddl.learn.samples import pair_tables
 
 MODEL_SCHEMA = "lamp_pddl.model/1"
@@ -43,13 +44,15 @@ class LearnedModel:
     free_pairs: tuple[tuple[str, str], ...]
     """Type pairs whose regions have free-volume relations."""
     config: dict[str, Any]
+    holding_pairs: tuple[tuple[str, str], ...] = ()
+    """Gripper type pairs with a ``holding_t1_t2`` relation (the recorded grasp channel)."""
 
     # ------------------------------------------------------------------ vocabulary
     def vocabulary(self, objects: tuple[LearnerObject, ...], grippers: tuple[str, ...]) -> Vocabulary:
         """The model's relations over the objects of any scene (e.g. a test task)."""
         pvs = [PairVocabulary(t, self.regions[t.types]) for t in pair_tables(objects, grippers)
                if t.types in self.regions]
-        return Vocabulary(objects, tuple(pvs))
+        return Vocabulary(objects, tuple(pvs), frozenset(self.holding_pairs))
 
     def predicate_signatures(self) -> list[tuple[str, tuple[str, ...]]]:
         out = []
@@ -57,6 +60,7 @@ class LearnedModel:
             out += [(relation_name(types, k), types) for k in range(len(self.regions[types]) + 1)]
         for types in sorted(self.free_pairs):
             out += [(free_name(types, k), (types[0],)) for k in range(1, len(self.regions[types]) + 1)]
+        out += [(holding_name(types), types) for types in sorted(self.holding_pairs)]
         return out
 
     def relation_support(self) -> dict[str, float]:
@@ -95,7 +99,8 @@ class LearnedModel:
                  "support": a.support, "changed": list(a.changed)} for a in self.actions]
         return {"schema": MODEL_SCHEMA, "domain": self.domain_name, "types": list(self.types),
                 "type_order": list(self.type_order), "relations": rels,
-                "free_pairs": [list(p) for p in self.free_pairs], "actions": acts, "config": self.config}
+                "free_pairs": [list(p) for p in self.free_pairs],
+                "holding_pairs": [list(p) for p in sorted(self.holding_pairs)], "actions": acts, "config": self.config}
 
     def region_arrays(self) -> dict[str, np.ndarray]:
         out = {}
@@ -164,7 +169,8 @@ def load_model(directory: str | Path) -> LearnedModel:
             for x in d["actions"])
         return LearnedModel(d["domain"], tuple(d["types"]), tuple(d["type_order"]),
                             {t: tuple(rs) for t, rs in regions.items()}, actions,
-                            tuple((p[0], p[1]) for p in d["free_pairs"]), dict(d["config"]))
+                            tuple((p[0], p[1]) for p in d["free_pairs"]), dict(d["config"]),
+                            tuple((p[0], p[1]) for p in d.get("holding_pairs", [])))
     except (KeyError, TypeError, IndexError, ValueError) as exc:
         raise InputError("", f"malformed model ({type(exc).__name__}: {exc})", "re-run `lamp-pddl learn`",
                          str(path)) from None

@@ -36,11 +36,25 @@ class LearnerObject:
     symmetry_order: int = 0
     marker: bool = False
     """An invisible reference point (a goal location): static, but supports nothing."""
+    flip: bool = False
+    """Also the same after a half turn about an axis across the symmetry axis (a box: upside
+    down it is the same box). Needs a discrete ``symmetry_order``."""
 
     @property
     def radius(self) -> float:
         """Horizontal clearance radius: half the smaller horizontal extent (a can's radius)."""
         return float(min(self.half_extents[0], self.half_extents[1]))
+
+
+def shape_flips(spec) -> bool:
+    """A plain box (not a tray, not with a declared symmetry) is the same box upside down.
+
+    A demonstrator reaching a plank's target may lay it in any of its equivalent orientations;
+    without this, "on top of" and "on top of, the plank turned over" are two relations and a
+    test structure built the other way round matches neither. Only movable bodies get it: a
+    table never turns over, and folding its frame would merge "on the table" with "under it".
+    """
+    return spec.symmetry_axis is None and type(spec.shape).__name__ == "Box"
 
 
 def _is_marker(shape) -> bool:
@@ -81,7 +95,7 @@ def learner_objects(scene: Scene, link_frames: tuple[str, ...], source: str = "m
     for m in sorted(scene.movable, key=lambda m: m.name):
         role = STATIC if _is_marker(m.shape) else MOVABLE
         out.append(LearnerObject(m.name, m.type, role, tuple(float(v) for v in m.shape.half_extents),
-                                 *shape_symmetry(m), _is_marker(m.shape)))
+                                 *shape_symmetry(m), _is_marker(m.shape), flip=role == MOVABLE and shape_flips(m)))
     return tuple(out)
 
 

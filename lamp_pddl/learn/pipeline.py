@@ -24,7 +24,7 @@ from lamp_pddl.errors import InputError
 from lamp_pddl.files import write_atomic
 from lamp_pddl.learn.actions import ActionConfig, invent_actions, transitions
 from lamp_pddl.learn.model import LearnedModel, npz_bytes
-from lamp_pddl.learn.objects import ROBOT, STATIC, held_matrix, learner_objects, trajectory_poses, type_order
+from lamp_pddl.learn.objects import MOVABLE, ROBOT, STATIC, held_matrix, learner_objects, trajectory_poses, type_order
 from lamp_pddl.learn.regions import RegionConfig, learn_regions
 from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, relation_name
 from lamp_pddl.learn.relposes import RestConfig
@@ -42,6 +42,8 @@ class LearnConfig:
     rest: RestConfig = field(default_factory=RestConfig)
     regions: RegionConfig = field(default_factory=RegionConfig)
     actions: ActionConfig = field(default_factory=ActionConfig)
+    holding_relations: bool = True
+    """Invent ``holding_gripper_t`` relations from the recorded grasp channel (see relations)."""
 
 
 def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True) -> tuple[LearnedModel, dict]:
@@ -83,7 +85,9 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
         feats, dem, ch = samples[table.types].arrays()
         a, b = objects[table.pairs[0][0]], objects[table.pairs[0][1]]
         pvs.append(PairVocabulary(table, tuple(learn_regions(table.types, a, b, feats, dem, ch, len(good), rcfg))))
-    vocab = Vocabulary(objects, tuple(pvs))
+    holding = frozenset(t.types for t in tables if t.has_channel and objects[t.pairs[0][1]].role == MOVABLE) \
+        if cfg.holding_relations else frozenset()
+    vocab = Vocabulary(objects, tuple(pvs), holding)
     t = stage("regions", t)
 
     traces = []
@@ -108,11 +112,12 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
     types = tuple(sorted({o.type for o in objects}))
     free_pairs = tuple(pv.table.types for pv in vocab.pairs if objects[pv.table.pairs[0][0]].role != STATIC)
     config = {"seed": cfg.seed, "max_demos": cfg.max_demos, "min_action_fraction": cfg.min_action_fraction,
+              "holding_relations": cfg.holding_relations,
               "rest": asdict(cfg.rest), "regions": asdict(rcfg), "actions": asdict(acfg),
               "dataset": {"domain": m.domain, "robot": m.robot, "generator": m.generator, "seed": m.seed,
                           "demos": len(demos), "successful": len(good)}}
     model = LearnedModel(m.domain, types, type_order(objects), {pv.table.types: pv.regions for pv in vocab.pairs},
-                         tuple(actions), free_pairs, config)
+                         tuple(actions), free_pairs, config, tuple(pv.table.types for pv in vocab.holding))
     stats = {"times": times, "demos": len(demos), "successful": len(good), "transitions": len(trans),
              "steps": sum(tr.n_steps for _, tr in good)}
     return model, stats

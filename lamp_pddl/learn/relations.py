@@ -11,6 +11,12 @@ For each ordered type pair ``(t1, t2)`` with regions ``1..K`` (LAMP Sec. 3.2):
   relation: a gripper's holding region holds one can). Only for regions of robot parts and
   movable objects: the capacity of a table or a box is not something one-object demonstrations
   can reveal (every demo leaves it with room), so it is left to refinement's collision checks.
+* ``holding_t1_t2(x, y)``: gripper ``x`` holds ``y`` (the grasp channel the demos record),
+  for gripper pairs. The regions of a gripper pair split one grasp into several relations when
+  the demonstrator grasps in several ways (a plank lying or standing, held nearer either end);
+  "the plank is held" is then true in every pre-state of a placement although no single grasp
+  relation is, and without this relation the intersected preconditions of "put the plank at
+  its goal" require no grasp at all (a plan would move a plank nobody holds).
 
 :class:`Vocabulary` labels whole trajectories at once: ``labels[t, p]`` is the region index
 (0 = none) of object pair ``p`` of each pair table at step ``t``.
@@ -23,7 +29,7 @@ import numpy as np
 
 from lamp_pddl.geometry import relative_arrays
 from lamp_pddl.learn.objects import STATIC, LearnerObject
-from lamp_pddl.learn.relposes import fold_primary
+from lamp_pddl.learn.relposes import fold_primary, grasp_channel
 from lamp_pddl.learn.regions import Region
 from lamp_pddl.learn.samples import PairTable, demo_pair_features, nearest_static_mask
 
@@ -38,6 +44,10 @@ def free_name(types: tuple[str, str], k: int) -> str:
     return f"free_{types[0]}_{types[1]}_{k}"
 
 
+def holding_name(types: tuple[str, str]) -> str:
+    return f"holding_{types[0]}_{types[1]}"
+
+
 @dataclass(frozen=True, eq=False)
 class PairVocabulary:
     table: PairTable
@@ -47,9 +57,12 @@ class PairVocabulary:
 class Vocabulary:
     """The invented relations of a model, evaluated on learner objects."""
 
-    def __init__(self, objects: tuple[LearnerObject, ...], pairs: tuple[PairVocabulary, ...]):
+    def __init__(self, objects: tuple[LearnerObject, ...], pairs: tuple[PairVocabulary, ...],
+                 holding: frozenset[tuple[str, str]] = frozenset()):
         self.objects = objects
         self.pairs = tuple(p for p in pairs if p.regions)
+        self.holding = tuple(p for p in self.pairs if p.table.has_channel and p.table.types in holding)
+        """Gripper pairs with a ``holding_t1_t2`` relation."""
         self.index = {o.name: i for i, o in enumerate(objects)}
 
     # ------------------------------------------------------------------ names
@@ -63,6 +76,7 @@ class Vocabulary:
             if self._has_free(pv):
                 t = pv.table.types
                 out += [(free_name(t, k), (t[0],)) for k in range(1, len(pv.regions) + 1)]
+        out += [(holding_name(pv.table.types), pv.table.types) for pv in self.holding]
         return out
 
     def _has_free(self, pv: PairVocabulary) -> bool:
@@ -122,11 +136,16 @@ class Vocabulary:
             out.append(res)
         return out
 
+    def holds(self, held: np.ndarray) -> list[np.ndarray]:
+        """Per holding pair table, ``(steps, pairs)`` booleans: the gripper holds the secondary."""
+        return [np.stack([grasp_channel(i, j, held) == 1 for i, j in pv.table.pairs], axis=1) for pv in self.holding]
+
     def codes(self, poses: np.ndarray, held: np.ndarray) -> np.ndarray:
-        """``(steps, columns)`` integer code of the abstract state: labels, then free flags."""
+        """``(steps, columns)`` integer code of the abstract state: labels, free flags, holding flags."""
         labels = self.labels(poses, held)
         free = self.free(poses, labels)
         cols = [lab.astype(np.int16) for lab in labels] + [f.reshape(f.shape[0], -1).astype(np.int16) for f in free]
+        cols += [h.astype(np.int16) for h in self.holds(held)]
         return np.concatenate(cols, axis=1) if cols else np.zeros((poses.shape[0], 0), np.int16)
 
     def decode(self, code: np.ndarray) -> frozenset[Atom]:
@@ -147,6 +166,11 @@ class Vocabulary:
                     if code[c]:
                         atoms.add((free_name(pv.table.types, k), (names[a],)))
                     c += 1
+        for pv in self.holding:
+            for i, j in pv.table.pairs:
+                if code[c]:
+                    atoms.add((holding_name(pv.table.types), (names[i], names[j])))
+                c += 1
         return frozenset(atoms)
 
     def abstract(self, poses: np.ndarray, held: np.ndarray) -> tuple[np.ndarray, list[frozenset[Atom]]]:

@@ -52,10 +52,50 @@ def feature_dim(secondary: LearnerObject) -> int:
     return 6 if secondary.symmetry_axis is None or secondary.symmetry_order else 3
 
 
+FLIP_ROTATION_REFERENCE = (0.1, 0.2, 0.3)
+"""Rotation vector of the reference a flip-symmetric body's rotation is folded towards: off
+every axis, so that no two equivalent orientations of an axis-aligned body tie."""
+
+
+def symmetry_group(obj: LearnerObject) -> np.ndarray:
+    """``(m, 3, 3)`` rotations that leave a discretely symmetric body unchanged (identity first):
+    the ``n`` turns about its axis, and with ``flip`` each of them after a half turn about the
+    next axis (a box: ``n = 2``, the four half turns about x, y, z and the identity)."""
+    k = AXES[obj.symmetry_axis]
+    axis = np.zeros(3)
+    axis[k] = 1.0
+    turns = [quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * s / obj.symmetry_order))
+             for s in range(obj.symmetry_order)]
+    if obj.flip:
+        across = np.zeros(3)
+        across[(k + 1) % 3] = 1.0
+        half = quat_to_matrix(quat_from_axis_angle(across, np.pi))
+        turns += [t @ half for t in turns]
+    return np.array(turns)
+
+
+def _flip_fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The equivalent primary frame whose view of ``b`` is nearest a reference direction: at
+    azimuth ``FOLD_REFERENCE`` about the axis (as without flips) and towards the axis' positive
+    side (``b`` above a box rather than below the same box turned over)."""
+    k = AXES[primary.symmetry_axis]
+    i, j = (k + 1) % 3, (k + 2) % 3
+    ref = np.zeros(3)
+    ref[i], ref[j], ref[k] = 0.8 * np.cos(FOLD_REFERENCE), 0.8 * np.sin(FOLD_REFERENCE), 0.6
+    group = symmetry_group(primary)  # (m, 3, 3); the frame turned by g sees b at g^T pos
+    cand = np.einsum("mji,...j->...mi", group, pos)
+    best = np.argmax(cand @ ref, axis=-1)
+    g = group[best]
+    q_g = matrix_to_quat(np.swapaxes(g, -1, -2))
+    return np.take_along_axis(cand, best[..., None, None], axis=-2)[..., 0, :], quat_multiply(q_g, quat)
+
+
 def fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Turn relative poses about the primary's symmetry axis into a canonical sector."""
     if primary.symmetry_axis is None:
         return pos, quat
+    if primary.flip and primary.symmetry_order:
+        return _flip_fold_primary(primary, pos, quat)
     k = AXES[primary.symmetry_axis]
     i, j = (k + 1) % 3, (k + 2) % 3
     azimuth = np.arctan2(pos[..., j], pos[..., i])
@@ -80,6 +120,13 @@ def rotation_feature(secondary: LearnerObject, quat: np.ndarray) -> np.ndarray:
     if not secondary.symmetry_order:
         return r[..., :, k].copy()
     n = secondary.symmetry_order
+    if secondary.flip:
+        v = np.array(FLIP_ROTATION_REFERENCE)
+        ref = quat_to_matrix(quat_from_axis_angle(v, np.linalg.norm(v)))
+        cand = np.einsum("...ij,mjk->...mik", r, symmetry_group(secondary))
+        best = np.argmax(np.einsum("ji,...mji->...m", ref, cand), axis=-1)
+        pick = np.take_along_axis(cand, best[..., None, None, None], axis=-3)[..., 0, :, :]
+        return np.concatenate([pick[..., :, 0], pick[..., :, 1]], axis=-1)
     axis = np.zeros(3)
     axis[k] = 1.0
     ref = quat_to_matrix(quat_from_axis_angle(axis, FOLD_REFERENCE)).T  # the representative nearest Rz(0.3)
@@ -144,8 +191,11 @@ def unfold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray, rn
     """Undo :func:`fold_primary` by a random symmetric turn (every turn is equally valid)."""
     if primary.symmetry_axis is None:
         return pos, quat
-    k = AXES[primary.symmetry_axis]
     n = len(pos)
+    if primary.flip and primary.symmetry_order:
+        g = symmetry_group(primary)[rng.integers(0, 2 * primary.symmetry_order, n)]
+        return np.einsum("nij,nj->ni", g, pos), quat_multiply(matrix_to_quat(g), quat)
+    k = AXES[primary.symmetry_axis]
     if primary.symmetry_order:
         turn = 2 * np.pi / primary.symmetry_order * rng.integers(0, primary.symmetry_order, n)
     else:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from lamp_pddl.learn.model import LearnedModel
-from lamp_pddl.learn.relations import free_name, relation_name
+from lamp_pddl.learn.relations import free_name, holding_name, relation_name
 
 CHANNELS = {-1: "", 0: "while holding nothing", 1: "while holding it", 2: "while holding another object"}
 
@@ -49,7 +49,8 @@ def render_report(model: LearnedModel, stats: dict) -> str:
     n_rel = sum(len(r) + 1 for r in model.regions.values())
     n_free = sum(len(model.regions[t]) for t in model.free_pairs)
     lines += [f"{n_rel} pair relations ({sum(len(r) for r in model.regions.values())} regions plus one `_0` "
-              f"per type pair), {n_free} free-volume relations, {len(model.actions)} actions.", ""]
+              f"per type pair), {n_free} free-volume relations, {len(model.holding_pairs)} holding relations, "
+              f"{len(model.actions)} actions.", ""]
     lines += ["## Relations", "", "| relation | types | support | region |", "|---|---|---|---|"]
     for types in sorted(model.regions):
         lines.append(f"| `{relation_name(types, 0)}` | {types[0]}, {types[1]} | | in none of the pair's regions |")
@@ -60,6 +61,9 @@ def render_report(model: LearnedModel, stats: dict) -> str:
         for k in range(1, len(model.regions[types]) + 1):
             lines.append(f"| `{free_name(types, k)}` | {types[0]} | | region {k} of the {types[0]} has room for "
                          f"another {types[1]} |")
+    for types in sorted(model.holding_pairs):
+        lines.append(f"| `{holding_name(types)}` | {types[0]}, {types[1]} | | the {types[0]} holds the {types[1]} "
+                     f"(recorded grasp) |")
     lines += ["", "## Actions", ""]
     domain = model.to_domain()
     for a in model.actions:

@@ -2,8 +2,10 @@
 
 For each plan step (paper App. F, STAMP-style):
 
-* an added gripper relation that **changes the grasp channel** is a grasp (holding channel) or
-  a release (empty channel): the backend attaches or releases (a release must be supported);
+* an added gripper relation that **changes the grasp channel** (or an added / deleted
+  ``holding`` relation) is a grasp or a release: the backend attaches or releases (a release
+  must be supported); a grasp from where the gripper is not at a grasp pose first moves it to
+  one sampled from the pair's holding regions;
 * otherwise an added **region relation** between a body the robot moves (the gripper, or the
   object it holds) and a body that stays put is the target: relative poses are sampled from
   the region's mixture, composed with the reference body's current pose (keeping the grasp
@@ -30,7 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lamp_pddl.backend import IKConfig, MotionConfig
-from lamp_pddl.errors import BackendError
+from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
@@ -180,8 +182,9 @@ class Refiner(TargetSampler):
             if kind != "drive":
                 keep = set()
             if kind == "grasp":
-                self.backend.grasp(self.gripper, target)
-                seg = self._snapshot()
+                seg = self._grasp(step, state, target)
+                if seg is None:
+                    return None
             elif kind == "release":
                 self.backend.release(self.gripper)
                 seg = self._snapshot()
@@ -232,6 +235,34 @@ class Refiner(TargetSampler):
         dele = {a for a in self._named(step.delete_effects) if set(a[1]) & moved}
         kept = {a for a in keep if set(a[1]) & moved}
         return (add | kept) <= atoms and not (dele & atoms)
+
+    def _grasp(self, step, state: WorldState, obj: str) -> Segment | None:
+        """Attach ``obj``, first moving to a learned grasp pose if the gripper is not at one.
+
+        Demonstrators grasp from poses no approach region covers (a plank picked up in one of
+        many ways, none frequent enough to be a region): such a grasp is an action that adds
+        only ``holding``, and the plan has no step that reaches the grasp. The grasp poses the
+        demos held the object in are the pair's holding regions, so the gripper moves to one.
+        """
+        try:
+            self.backend.grasp(self.gripper, obj)
+            return self._snapshot()
+        except GraspError:
+            pass
+        for pose in self._grasp_targets(step, obj, state):
+            if self._out_of_time():
+                return None
+            seg = self._move(pose)
+            if seg is not None:
+                try:
+                    self.backend.grasp(self.gripper, obj)
+                    end = self._snapshot()
+                    return Segment(seg.states + end.states, seg.links + end.links)
+                except GraspError as exc:
+                    self.stats.fail(type(exc).__name__)
+            self.backend.set_state(state)
+        self.stats.fail("no grasp pose reached")
+        return None
 
     def _snapshot(self) -> Segment:
         s = self.backend.get_state()

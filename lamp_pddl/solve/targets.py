@@ -11,17 +11,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from lamp_pddl.geometry import Pose
+from lamp_pddl.geometry import Pose, matrix_to_quat, quat_angle
 from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.learn.relations import relation_name
-from lamp_pddl.learn.relposes import features_to_pose, unfold_primary
+from lamp_pddl.learn.relposes import features_to_pose, symmetry_group, unfold_primary
 from lamp_pddl.scene import WorldState
 
 
 class TargetSampler:
     def _region_atom(self, name: str, a: str, b: str):
-        """The learned region of relation ``name`` between bodies ``a`` and ``b`` (None for ``_0``/free)."""
-        if name.startswith("free_") or name.endswith("_0"):
+        """The learned region of relation ``name`` between bodies ``a`` and ``b`` (None for ``_0``/free/holding)."""
+        if name.startswith(("free_", "holding_")) or name.endswith("_0"):
             return None
         objs = self.view.objects
         types = (objs[self.view.index(a)].type, objs[self.view.index(b)].type)
@@ -40,6 +40,12 @@ class TargetSampler:
         """
         held = state.held.get(self.gripper)
         body = self._body
+        for atom, kind in sorted([(a, "grasp") for a in step.add_effects] + [(a, "release") for a in step.delete_effects],
+                                 key=lambda x: x[0].pddl()):
+            if atom.predicate.name.startswith("holding_") and body[atom.objects[0].name] == self.gripper:
+                b = body[atom.objects[1].name]
+                if (kind == "grasp" and held is None) or (kind == "release" and held == b):
+                    return kind, b
         region_atoms = []
         for atom in sorted(step.add_effects, key=lambda a: a.pddl()):
             if len(atom.objects) != 2:
@@ -79,7 +85,13 @@ class TargetSampler:
     def _base_targets(self, a: str, b: str, region, state: WorldState) -> list[Pose]:
         """Base poses putting ``b`` in the base's region (the arm keeps its configuration)."""
         world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
-        return [world[b] @ rel.inverse() for rel in self._sample_relative(a, b, region, self.cfg.candidates)]
+        out = []
+        for rel in self._sample_relative(a, b, region, self.cfg.candidates):
+            # every equivalent orientation of a symmetric b puts the base on another side of it
+            # (a table's far side is as good as its near side); a planar base stays upright
+            poses = [world[b] @ h @ rel.inverse() for h in self._symmetries(b)]
+            out += [q for q in poses if _upright(q)]
+        return out
 
     def _sample_relative(self, a: str, b: str, region, n: int) -> list[Pose]:
         oa, ob = self.view.objects[self.view.index(a)], self.view.objects[self.view.index(b)]
@@ -97,22 +109,80 @@ class TargetSampler:
             return [world[a] @ rel for rel in self._sample_relative(a, b, region, n)]
         if self._is_base(a) and held is not None and b == held:  # the held object carried relative to the base
             grasp = g.inverse() @ world[held]
-            return [world[a] @ rel @ grasp.inverse() for rel in self._spins(b, self._sample_relative(a, b, region, n))]
+            return self._placements(b, [world[a] @ rel for rel in self._sample_relative(a, b, region, n)], grasp, g)
         if a == self.gripper and b != held:
-            return [world[b] @ rel.inverse() for rel in self._sample_relative(a, b, region, n)][: self.cfg.candidates]
+            return self._nearest_turn_first([[world[b] @ h @ rel.inverse() for h in self._symmetries(b)]
+                                             for rel in self._sample_relative(a, b, region, n)], g)
         if held is not None and b == held and self._stays(a, held):
             grasp = g.inverse() @ world[held]
             rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
             rels = [rel for rel in rels if not self._overlaps(a, b, rel, world)][: self.cfg.placements]
-            return [world[a] @ rel @ grasp.inverse() for rel in self._spins(b, rels)]
+            return self._placements(b, [world[a] @ rel for rel in rels], grasp, g)
         if held is not None and a == held and self._stays(b, held):
             grasp = g.inverse() @ world[held]
             return [world[b] @ rel.inverse() @ grasp.inverse() for rel in self._sample_relative(a, b, region, n)]
         return []
 
+    def _grasp_targets(self, step, obj: str, state: WorldState) -> list[Pose]:
+        """Gripper poses holding ``obj`` as the demos held it: samples of the step's own holding
+        regions, or of every holding region of the gripper-``obj`` type pair if it names none."""
+        named = [self._region_atom(a.predicate.name, *(self._body[o.name] for o in a.objects))
+                 for a in sorted(step.add_effects, key=lambda a: a.pddl()) if len(a.objects) == 2
+                 and self._body[a.objects[0].name] == self.gripper and self._body[a.objects[1].name] == obj]
+        regions = [r for r in named if r is not None and r.channel == 1]
+        if not regions:
+            types = (self.view.objects[self.view.index(self.gripper)].type, self.view.objects[self.view.index(obj)].type)
+            regions = [r for r in self.view.model.regions.get(types, ()) if r.channel == 1]
+        world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
+        n, g = self.cfg.candidates, self._links(state)[self.gripper]
+        per_region = [[[world[obj] @ h @ rel.inverse() for h in self._symmetries(obj)]
+                       for rel in self._sample_relative(self.gripper, obj, r, n)] for r in regions]
+        return self._nearest_turn_first(_interleave(per_region), g)
+
     def _stays(self, name: str, held: str | None) -> bool:
         o = self.view.objects[self.view.index(name)]
         return o.role != ROBOT and name != held
+
+    def _symmetries(self, b: str) -> list[Pose]:
+        """Turns that leave ``b`` looking the same, identity first (just the identity if none or
+        a continuous symmetry: a sampled can orientation is already one of many)."""
+        ob = self.view.objects[self.view.index(b)]
+        if ob.symmetry_axis is None or not ob.symmetry_order:
+            return [Pose()]
+        return [Pose.normalized((0.0, 0.0, 0.0), matrix_to_quat(m)) for m in symmetry_group(ob)]
+
+    def _placements(self, b: str, targets: list[Pose], grasp: Pose, gripper: Pose) -> list[Pose]:
+        """Gripper poses putting the held ``b`` at each world target, in each equivalent turn.
+
+        A box that may lie either way up (``flip``) has turns that put the hand under it; its
+        turns are ordered by how far the wrist must turn, nearest first, so those come last.
+        """
+        ob = self.view.objects[self.view.index(b)]
+        if not ob.flip:
+            return [t @ grasp.inverse() for t in self._spins(b, targets)]
+        return self._nearest_turn_first([[t @ h @ grasp.inverse() for h in self._symmetries(b)] for t in targets],
+                                        gripper)
+
+    @staticmethod
+    def _nearest_turn_first(groups: list[list[Pose]], gripper: Pose) -> list[Pose]:
+        """Gripper poses of each sample's equivalent turns, least wrist turn from ``gripper`` first.
+
+        Every sample's best turn comes before any sample's second best (one sample's turns must
+        not crowd out the next sample), and within a rank the smaller turns go first: a plank
+        lying on the table is picked from above before the hand tries to come in sideways at
+        table height. Samples without equivalent turns keep their order.
+        """
+        if all(len(g) <= 1 for g in groups):
+            return [p for g in groups for p in g]
+
+        def turn(p: Pose) -> float:
+            return float(quat_angle(np.array(p.quaternion), np.array(gripper.quaternion)))
+
+        ranked = [sorted(g, key=turn) for g in groups]
+        out: list[Pose] = []
+        for r in range(max(len(g) for g in ranked)):
+            out += sorted((g[r] for g in ranked if r < len(g)), key=turn)
+        return out
 
     def _spins(self, b: str, rels: list[Pose]) -> list[Pose]:
         """Each placement turned about ``b``'s symmetry axis (a can looks the same at any turn, but
@@ -180,6 +250,13 @@ class TargetSampler:
             d = np.array([self.rng.uniform(-0.08, 0.08), self.rng.uniform(-0.08, 0.08), self.rng.uniform(0.03, 0.15)])
             out.append(Pose(tuple(np.array(g.position) + d), g.quaternion))
         return out
+
+
+def _upright(pose: Pose, tolerance: float = 0.1) -> bool:
+    """Is the pose's z axis near the world's (a planar base can only stand so; the drive keeps
+    x, y and yaw, so a sampled tilt of a few degrees is harmless, a turned-over pose is not)?"""
+    x, y, _, _ = pose.quaternion
+    return 1.0 - 2.0 * (x * x + y * y) > 1.0 - tolerance
 
 
 def _interleave(lists: list[list]) -> list:

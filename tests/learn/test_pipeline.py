@@ -46,6 +46,37 @@ def test_packing_model_has_the_papers_shape(packing_model):
     assert "## Actions" in report and "gripper_can_2" in report
 
 
+def test_a_holding_relation_makes_every_carry_require_the_grasp(packing, packing_model, tmp_path):
+    model = load_model(packing_model)
+    assert model.holding_pairs == (("gripper", "can"),)
+    hold = "holding_gripper_can"
+    assert (hold, ("gripper", "can")) in model.predicate_signatures()
+    grasps = [a for a in model.actions if any(p == hold for p, _ in a.add_effects)]
+    releases = [a for a in model.actions if any(p == hold for p, _ in a.delete_effects)]
+    assert grasps and releases
+    # every action that moves the can into the box carries it: the grasp is a precondition
+    into_box = [a for a in model.actions if any(p.startswith("box_can_") and not p.endswith("_0")
+                                                for p, _ in a.add_effects)]
+    assert into_box and all(any(p == hold for p, _ in a.preconditions) for a in into_box)
+    assert "`holding_gripper_can`" in (packing_model / "report.md").read_text()
+    # the paper's vocabulary on request
+    out = tmp_path / "plain"
+    assert main(["learn", str(packing), "-o", str(out), "--quiet", "--no-holding"]) == 0
+    plain = load_model(out)
+    assert plain.holding_pairs == () and "holding_" not in (out / "domain.pddl").read_text()
+
+
+def test_a_model_written_before_holding_relations_loads_without_them(packing_model, tmp_path):
+    import shutil
+
+    old = tmp_path / "old"
+    shutil.copytree(packing_model, old)
+    d = json.loads((old / "model.json").read_text())
+    del d["holding_pairs"]
+    (old / "model.json").write_text(json.dumps(d))
+    assert load_model(old).holding_pairs == ()
+
+
 def test_domain_parses_with_up_and_with_the_pddl_package(packing_model):
     import pddl
     from unified_planning.io import PDDLReader

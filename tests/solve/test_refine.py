@@ -46,3 +46,23 @@ def test_the_rest_of_a_plan_is_applicable_from_the_start_and_not_once_a_step_is_
     refiner, task, plan = setup
     assert refiner.rest_applicable(plan, task.initial)
     assert not refiner.rest_applicable(plan[1:], task.initial)  # grasp without the approach
+
+
+def test_a_grasp_from_afar_first_moves_the_gripper_to_a_learned_holding_pose(setup):
+    # a demonstrated grasp may start where no approach region covers the gripper (a plank
+    # picked up in one of many ways); the plan then has no step reaching the grasp pose
+    refiner, task, plan = setup
+    state = task.initial
+    refiner.backend.set_state(state)
+    g0 = refiner._links(state)[refiner.gripper]
+    seg = refiner._grasp(plan[1], state, "can1")
+    assert seg is not None and len(seg.states) > 1
+    end = seg.states[-1]
+    assert end.held[refiner.gripper] == "can1"
+    moved = np.linalg.norm(np.array(seg.links[-1][refiner.gripper].position) - np.array(g0.position))
+    assert moved > 0.05
+    # and the abstraction of the result says the gripper holds the can in a holding region
+    atoms = refiner.view.abstract(end, refiner._links(end))
+    assert any(p.startswith("gripper_can_") and args == (refiner.gripper, "can1") and not p.endswith("_0")
+               for p, args in atoms)
+    refiner.backend.set_state(task.initial)
