@@ -104,6 +104,26 @@ class KStarPlanner:
             yield parse_plan_lines(plan["actions"], domain, problem)
 
 
+def _private_sas_fast_downward():
+    """UP's Fast Downward engine with the translator output in UP's own temporary directory.
+
+    The Fast Downward driver writes ``output.sas`` into the working directory; two solves in
+    one directory (an evaluation's parallel jobs, or a user's two terminals) then read each
+    other's tasks and return plans of actions the problem does not have. ``--sas-file`` next to
+    the plan file (UP's per-call temporary directory) keeps every call to itself.
+    """
+    import os
+
+    from up_fast_downward import FastDownwardPDDLPlanner
+
+    class PrivateSasFastDownward(FastDownwardPDDLPlanner):
+        def _base_cmd(self, plan_filename: str):
+            cmd = super()._base_cmd(plan_filename)
+            return cmd[:2] + ["--sas-file", os.path.join(os.path.dirname(plan_filename), "output.sas")] + cmd[2:]
+
+    return PrivateSasFastDownward
+
+
 class OneshotPlanner:
     """Any unified-planning oneshot engine; further plans by forbidding the ones found."""
 
@@ -116,11 +136,13 @@ class OneshotPlanner:
         from unified_planning.engines import PlanGenerationResultStatus as S
         from unified_planning.shortcuts import OneshotPlanner as UPOneshot
 
-        params = {}
         if self.engine == "fast-downward":
-            params = {"fast_downward_search_time_limit": f"{max(1, int(timeout))}s",
-                      "fast_downward_translate_options": ["--invariant-generation-max-candidates", "0"]}
-        with UPOneshot(name=self.engine, params=params) as planner:
+            engine = _private_sas_fast_downward()(
+                fast_downward_search_time_limit=f"{max(1, int(timeout))}s",
+                fast_downward_translate_options=["--invariant-generation-max-candidates", "0"])
+        else:
+            engine = UPOneshot(name=self.engine)
+        with engine as planner:
             res = planner.solve(up_problem, timeout=timeout)
         if res.status in (S.SOLVED_SATISFICING, S.SOLVED_OPTIMALLY):
             return res.plan

@@ -157,3 +157,34 @@ def test_oneshot_times_out_when_the_first_search_does(monkeypatch):
     monkeypatch.setattr(OneshotPlanner, "_solve", time_out)
     with pytest.raises(PlannerTimeout):
         list(OneshotPlanner().plans(DOMAIN, PROBLEM, 5, 60))
+
+
+@GENERATORS
+def test_planning_writes_nothing_into_the_working_directory(planner, tmp_path, monkeypatch):
+    # the Fast Downward driver writes output.sas into the cwd: two solves in one directory
+    # would read each other's tasks (a plan naming actions the problem does not have)
+    monkeypatch.chdir(tmp_path)
+    assert len(list(planner.plans(DOMAIN, PROBLEM, 2, 60))) == 2
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_fast_downward_keeps_its_translator_output_next_to_its_plan_file(tmp_path, monkeypatch):
+    # the driver writes output.sas into the cwd (deleting it afterwards): two solves in one
+    # directory raced on it and one read the other's task (a plan of actions it does not have)
+    import subprocess
+
+    calls = []
+    real = subprocess.Popen
+
+    def spy(cmd, *args, **kwargs):
+        calls.append(list(map(str, cmd)))
+        return real(cmd, *args, **kwargs)
+
+    monkeypatch.setattr(subprocess, "Popen", spy)
+    monkeypatch.chdir(tmp_path)
+    assert list(OneshotPlanner().plans(DOMAIN, PROBLEM, 1, 60))
+    fd = [c for c in calls if any(a.endswith("fast-downward.py") for a in c)]
+    assert fd
+    for cmd in fd:
+        sas, plan = cmd[cmd.index("--sas-file") + 1], cmd[cmd.index("--plan-file") + 1]
+        assert os.path.dirname(sas) == os.path.dirname(plan) and not sas.startswith(str(tmp_path))
