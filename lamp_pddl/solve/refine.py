@@ -13,7 +13,10 @@ For each plan step (paper App. F, STAMP-style):
   are tried in order of the room they leave in the region for further objects of that type
   (the paper's free-volume idea), so a box is filled from its sides, not its centre;
 * a step that only *leaves* regions (adds ``_0`` relations) moves the gripper to sampled nearby
-  poses, lifted off the support, until it is out of them.
+  poses, lifted off the support, until it is out of them;
+* on a mobile robot, an arm move whose targets the arm cannot reach from where the base stands
+  drives the base first, to where whole-body IK (seeded from the learned base-object region)
+  puts it, then moves the arm.
 
 A step is accepted when the learned abstraction of the new state contains the step's add effects
 and none of its delete effects. Each step gets ``samples_per_step`` tries; when they run out the
@@ -55,6 +58,8 @@ class RefineConfig:
     motion_attempts: int = 1
     """One short OMPL attempt per candidate: another sampled pose is usually cheaper than a
     hard query (the refiner has many candidates; a demonstrator has one target)."""
+    base_reach_candidates: int = 16
+    """Targets an arm move may try with a base drive first, when the arm alone reaches none."""
     deadline: float | None = None
     """``time.monotonic()`` after which refinement gives up (set by the solver)."""
     seed: int = 0
@@ -199,6 +204,10 @@ class Refiner(TargetSampler):
                     if seg is not None and self.accepted(step, seg.states[-1], keep):
                         return seg
                     self.backend.set_state(state)
+                if kind == "move" and self._base_joints():
+                    seg = self._reach_with_base(step, state, target, keep)
+                    if seg is not None:
+                        return seg
                 self.stats.fail("no sampled pose realised the step")
                 return None
         except BackendError as exc:
@@ -209,12 +218,14 @@ class Refiner(TargetSampler):
             return None
         return seg
 
-    def _predicted(self, step, state: WorldState, pose: Pose, kind: str, keep: set = frozenset()) -> bool:
+    def _predicted(self, step, state: WorldState, pose: Pose, kind: str, keep: set = frozenset(),
+                   base_free: bool = False) -> bool:
         """Would the step's effects on the moved bodies hold with the gripper (or base) at ``pose``?
 
         The paper's interpreter for an action is the intersection of its effect relations'
         regions; sampling one region and checking the others on the predicted poses (no IK, no
-        motion) keeps only candidates in that intersection.
+        motion) keeps only candidates in that intersection. ``base_free``: the base may still
+        move (whole-body reach), so relations of the base are not predicted.
         """
         links = dict(self._links(state))
         held = state.held.get(self.gripper)
@@ -231,10 +242,13 @@ class Refiner(TargetSampler):
             poses[held] = links[self.gripper] @ grasp
         moved = {n for n in links if n in self.view.vocabulary.index} | ({held} if held else set())
         atoms = self.view.abstract(WorldState(poses, state.joints, state.held), links)
-        add = {a for a in self._named(step.add_effects) if set(a[1]) & moved}
-        dele = {a for a in self._named(step.delete_effects) if set(a[1]) & moved}
-        kept = {a for a in keep if set(a[1]) & moved}
-        return (add | kept) <= atoms and not (dele & atoms)
+        skip = {n for n in links if n != self.gripper} if base_free else set()
+
+        def checked(xs):
+            return {a for a in xs if set(a[1]) & moved and not set(a[1]) & skip}
+
+        add, dele = checked(self._named(step.add_effects)), checked(self._named(step.delete_effects))
+        return (add | checked(keep)) <= atoms and not (dele & atoms)
 
     def _grasp(self, step, state: WorldState, obj: str) -> Segment | None:
         """Attach ``obj``, first moving to a learned grasp pose if the gripper is not at one.
@@ -282,19 +296,61 @@ class Refiner(TargetSampler):
             return None
         return self._follow(q, arm, seed)
 
-    def _drive(self, base_pose: Pose) -> Segment | None:
-        """The mobile base to ``base_pose`` (x, y, yaw), the arm keeping its configuration."""
+    def _base_joints(self) -> tuple[str, ...]:
+        """The planar base's (x, y, yaw) joints; empty for a fixed or free-flying robot."""
+        b = self.backend
+        base = tuple(n for n in b.joint_names if n not in b.arm_joints)
+        return base if len(base) == 3 else ()
+
+    def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set) -> Segment | None:
+        """An arm move the arm cannot reach from where the base stands: whole-body IK chooses a
+        base pose, the base drives there (the arm as it is, as in the demos), then the arm moves.
+
+        A learned placement need not say where the base must be (the demos park at a counter
+        in too many ways for a base-counter region), so the plan may have no drive before it;
+        the rest-of-plan check after the step catches a drive that breaks a later step.
+        """
         b = self.backend
         names = list(b.joint_names)
-        base = tuple(n for n in names if n not in b.arm_joints)
-        if len(base) != 3:
+        tried = 0
+        for pose in targets:
+            if tried >= self.cfg.base_reach_candidates or self._out_of_time():
+                break
+            if not self._predicted(step, state, pose, "move", keep, base_free=True):
+                continue
+            tried += 1
+            b.set_state(state)
+            try:
+                q = b.inverse_kinematics(self.gripper, pose, q_seed=self._base_seed(state, pose),
+                                         config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),
+                                                         restarts=self.cfg.ik_restarts))
+            except BackendError as exc:
+                self.stats.fail(type(exc).__name__)
+                continue
+            drive = self._drive_joints(np.array([q[names.index(n)] for n in self._base_joints()]))
+            arm = self._move(pose) if drive is not None else None
+            if arm is not None and self.accepted(step, arm.states[-1], keep):
+                return Segment(drive.states + arm.states, drive.links + arm.links)
+            b.set_state(state)
+        return None
+
+    def _drive(self, base_pose: Pose) -> Segment | None:
+        """The mobile base to ``base_pose`` (x, y, yaw), the arm keeping its configuration."""
+        if not self._base_joints():
             self.stats.fail("robot has no planar base")
             return None
-        q = np.array(b.get_state().joints, dtype=float)
         yaw = float(np.arctan2(2 * (base_pose.quaternion[3] * base_pose.quaternion[2]),
                                1 - 2 * base_pose.quaternion[2] ** 2))
+        return self._drive_joints(np.array([base_pose.position[0], base_pose.position[1], yaw]))
+
+    def _drive_joints(self, values: np.ndarray) -> Segment | None:
+        """The base joints to ``values`` (x, y, yaw), the arm keeping its configuration."""
+        b = self.backend
+        names = list(b.joint_names)
+        base = self._base_joints()
+        q = np.array(b.get_state().joints, dtype=float)
         lo, hi = b.joint_limits
-        for name, value in zip(base, (base_pose.position[0], base_pose.position[1], yaw)):
+        for name, value in zip(base, values):
             i = names.index(name)
             if not lo[i] <= value <= hi[i]:
                 self.stats.fail("base pose outside the joint limits")

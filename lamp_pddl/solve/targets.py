@@ -4,15 +4,16 @@
 motion (grasp, release, drive, arm move) and candidate poses, best first: region samples
 composed with the reference body's pose (the grasp transform kept while holding), spins of
 symmetric held objects, placements ranked by the room they leave, and "leave" targets for
-steps that only exit regions. It needs ``view``, ``cfg``, ``rng``, ``gripper``, ``_body`` and
-``_links`` from the class it is mixed into (:class:`~lamp_pddl.solve.refine.Refiner`).
+steps that only exit regions, and where a mobile base should stand to reach a target. It
+needs ``view``, ``cfg``, ``rng``, ``gripper``, ``backend``, ``_body``, ``_links`` and
+``_base_joints`` from the class it is mixed into (:class:`~lamp_pddl.solve.refine.Refiner`).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from lamp_pddl.geometry import Pose, matrix_to_quat, quat_angle
-from lamp_pddl.learn.objects import ROBOT
+from lamp_pddl.learn.objects import MOVABLE, ROBOT
 from lamp_pddl.learn.relations import relation_name
 from lamp_pddl.learn.relposes import features_to_pose, symmetry_group, unfold_primary
 from lamp_pddl.scene import WorldState
@@ -138,6 +139,38 @@ class TargetSampler:
         per_region = [[[world[obj] @ h @ rel.inverse() for h in self._symmetries(obj)]
                        for rel in self._sample_relative(self.gripper, obj, r, n)] for r in regions]
         return self._nearest_turn_first(_interleave(per_region), g)
+
+    def _base_seed(self, state: WorldState, gripper_pose: Pose) -> np.ndarray:
+        """Joints with the base where the demos stood relative to the body the hand brings or
+        reaches (a learned base-body region of the right height: the can 85 cm in front at
+        table height), so whole-body IK starts near a standing pose, not metres away."""
+        q = np.array(state.joints, dtype=float)
+        links = self._links(state)
+        held = state.held.get(self.gripper)
+        world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
+        if held:
+            body, target = held, gripper_pose @ (links[self.gripper].inverse() @ world[held])
+        else:
+            movable = [o.name for o in self.view.objects if o.role == MOVABLE and o.name in world]
+            if not movable:
+                return q
+            body = min(movable, key=lambda n: np.linalg.norm(np.subtract(world[n].position, gripper_pose.position)))
+            target = world[body]
+        base = next((n for n in links if n != self.gripper and n in self.view.vocabulary.index), None)
+        if base is None:
+            return q
+        types = (self.view.objects[self.view.index(base)].type, self.view.objects[self.view.index(body)].type)
+        regions = [r for r in self.view.model.regions.get(types, ()) if r.channel < 0]
+        if not regions:
+            return q
+        region = min(regions, key=lambda r: abs(float(r.centroid[2]) - target.position[2]))
+        stand = target @ self._sample_relative(base, body, region, 1)[0].inverse()
+        x, y, z, w = stand.quaternion
+        names = list(self.backend.joint_names)
+        for name, value in zip(self._base_joints(), (stand.position[0], stand.position[1],
+                                                     float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))))):
+            q[names.index(name)] = value
+        return q
 
     def _stays(self, name: str, held: str | None) -> bool:
         o = self.view.objects[self.view.index(name)]

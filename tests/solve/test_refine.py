@@ -66,3 +66,77 @@ def test_a_grasp_from_afar_first_moves_the_gripper_to_a_learned_holding_pose(set
     assert any(p.startswith("gripper_can_") and args == (refiner.gripper, "can1") and not p.endswith("_0")
                for p, args in atoms)
     refiner.backend.set_state(task.initial)
+
+
+CAFE_EXPERT = {
+    "domain.pddl": """(define (domain cafe_place)
+ (:requirements :strips :typing)
+ (:types base gripper table can)
+ (:predicates (base_can_0 ?b - base ?c - can) (base_can_1 ?b - base ?c - can)
+  (table_can_0 ?t - table ?c - can) (table_can_1 ?t - table ?c - can))
+ ; put the carried can on a table, the can ending in reach in front of the base
+ (:action place
+  :parameters (?b - base ?c - can ?t - table)
+  :precondition (and (table_can_0 ?t ?c))
+  :effect (and (table_can_1 ?t ?c) (base_can_1 ?b ?c) (not (table_can_0 ?t ?c)) (not (base_can_0 ?b ?c)))))
+""",
+    "expert.yaml": """schema: lamp_pddl.expert/1
+domain: cafe
+relations:
+  base_can_1:
+    meaning: the can in front of the base at table height
+    position: {low: [0.55, -0.25, 0.70], high: [0.95, 0.25, 0.76]}
+  table_can_1:
+    meaning: the can upright on the table top, away from its edges
+    position: {low: [-0.3, -0.3, 0.414], high: [0.3, 0.3, 0.418]}
+""",
+}
+
+
+def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path):
+    # a learned placement need not say where the base must stand (no demo-supported region of
+    # the base at every surface); the refiner then drives the base to where whole-body IK puts
+    # it, with the arm as it is, and moves the arm from there
+    from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp
+    from lamp_pddl.expert import load_expert
+    from lamp_pddl.geometry import Pose
+
+    for name, text in CAFE_EXPERT.items():
+        (tmp_path / name).write_text(text)
+    model = load_expert(tmp_path)
+    cafe = get_domain("cafe")
+    task = cafe.training_task(np.random.default_rng(0))
+    b = create_backend()
+    b.load(task.scene)
+    b.set_state(task.initial)
+    grasp = Grasp.for_cylinder(task.scene.body("can1").shape, "side")
+    home = b.home()
+    home[:3] = task.initial.joints[:3]
+    tool = b.forward_kinematics(home, ["gripper"])["gripper"]
+    q = b.inverse_kinematics("gripper", grasp.tool_pose((*tool.position[:2], 1.0), float(home[2])), q_seed=home)
+    tool = b.forward_kinematics(q, ["gripper"])["gripper"]
+    centre = tool.transform_points(np.array([grasp.offset]))[0]
+    b.set_state(b.get_state().with_joints(q).with_pose("can1", Pose(tuple(centre))))
+    b.grasp("gripper", "can1")
+    carry = np.array(q)
+    carry[3:] = CARRY_ARM["side"]
+    b.move_to(carry)
+    held = b.get_state()
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    domain, problem = view.problem("t", view.abstract(held, b.forward_kinematics(carry)), frozenset())
+    objs = {o.name: o for o in problem.all_objects}
+    base_xy = np.array(held.joints[:2])
+    far = max((f for f in task.scene.fixed if f.spec.type == "table"),
+              key=lambda f: np.linalg.norm(np.array(f.pose.position[:2]) - base_xy))
+    step = domain.operator_named("place").ground([objs["base1"], objs["can1"], objs[far.name + "1"]
+                                                  if far.name + "1" in objs else objs[far.name]], domain.types)
+    refiner = Refiner(b, view)
+    seg = refiner._attempt(step, held)
+    assert seg is not None, refiner.stats.failures
+    end = seg.states[-1]
+    assert np.linalg.norm(np.array(end.joints[:2]) - base_xy) > 1.0  # the base drove
+    assert refiner.accepted(step, end) and end.held["gripper"] == "can1"
+    # every recorded state is collision-free (the drive carried the can, the arm then reached)
+    for s in seg.states[:: max(1, len(seg.states) // 20)]:
+        b.set_state(s)
+        assert not b.in_collision(), b.colliding_pairs()
