@@ -9,8 +9,12 @@
    (not a ``_0`` relation) in ``s``, and robot parts linked by any relation (the acting gripper).
    Static bodies are hubs (a table relates to every can on it), so links *from* a changed static
    body bring in nothing: moving one can off a table does not involve the other cans.
-3. **Clustering** by the lifted (added, deleted) sets; one action per cluster with at least
-   ``min_support`` transitions.
+3. **Clustering** by the lifted (added, deleted) sets and, when a changed object is held, by
+   the grasp it is held in (the holding-region relation of the gripper to it before the
+   change); one action per cluster with at least ``min_support`` transitions. A plank stood on
+   end from an edge grasp and one laid flat from a top grasp both "put the plank at its goal";
+   as one action their intersected preconditions name no grasp, so a plan would stand a plank
+   on end from the top grasp, which the demos never did.
 4. **Effects**: the cluster's sets; an added pair relation also deletes the pair's other
    relations (they are mutually exclusive), so the action is correct from any state.
 5. **Preconditions**: the atoms of at least ``precondition_fraction`` of the lifted pre-states
@@ -42,6 +46,8 @@ class ActionConfig:
     max_permutations: int = 5040
     precondition_fraction: float = 1.0
     """Fraction of a cluster's pre-states an atom must hold in to be a precondition (1.0: all)."""
+    split_by_grasp: bool = True
+    """Cluster by the grasp a changed object is held in, too (see the module docstring)."""
 
 
 @dataclass(frozen=True)
@@ -134,13 +140,18 @@ def lift_transition(tr: Transition, types: dict[str, str], none_preds: set[str],
 
 def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: set[str], robot: set[str],
                    families: dict[str, tuple[str, ...]], cfg: ActionConfig = ActionConfig(),
-                   static: frozenset[str] = frozenset()) -> list[InventedAction]:
-    """Cluster, intersect, prune and name actions (see the module docstring)."""
-    clusters: dict[LiftedKey, list[tuple[Atom, ...]]] = {}
+                   static: frozenset[str] = frozenset(), grasps: frozenset[str] = frozenset()
+                   ) -> list[InventedAction]:
+    """Cluster, intersect, prune and name actions (see the module docstring). ``grasps``: the
+    relations of holding regions (a gripper holding an object in one particular grasp)."""
+    clusters: dict[tuple, list[tuple[Atom, ...]]] = {}
     var_types: dict[str, str] = {}
     changing_preds: set[str] = set()
     for tr in trans:
         key, pre, mapping = lift_transition(tr, types, none_preds, robot, cfg, frozenset(static))
+        if cfg.split_by_grasp and grasps:
+            moved = {v for _, args in key[0] + key[1] for v in args}
+            key = key + (tuple(a for a in pre if a[0] in grasps and a[1][-1] in moved),)
         clusters.setdefault(key, []).append(pre)
         for o, v in mapping.items():
             var_types[v] = types[o]
@@ -150,7 +161,7 @@ def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: s
         members = clusters[key]
         if len(members) < cfg.min_support:
             continue
-        add, dele = key
+        add, dele = key[:2]
         changed_vars = sorted({v for _, args in add + dele for v in args})
         counts: dict[Atom, int] = {}
         for m in members:

@@ -37,8 +37,11 @@ STAGES = ("read demos", "relative poses", "regions", "abstract traces", "actions
 class LearnConfig:
     seed: int = 0
     max_demos: int | None = None
-    min_action_fraction: float = 0.05
-    """An action needs transitions from at least this fraction of successful demos (and >= 2)."""
+    min_action_fraction: float = 0.03
+    """An action needs transitions from at least this fraction of successful demos (and >= 2).
+    A demonstrator with a curriculum of many small tasks shows each rarely: Keva's 15 training
+    pieces put the cross plank on a pi in 4 of 101 successful demos, and at 5% no action adds
+    "plank across two legs", so no pi is reachable. Packing learns the same 6 actions at 3%."""
     rest: RestConfig = field(default_factory=RestConfig)
     regions: RegionConfig = field(default_factory=RegionConfig)
     actions: ActionConfig = field(default_factory=ActionConfig)
@@ -103,9 +106,11 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
     trans = transitions(traces)
     acfg = replace(cfg.actions, min_support=max(cfg.actions.min_support,
                                                 int(round(cfg.min_action_fraction * len(good)))))
+    grasps = frozenset(relation_name(pv.table.types, k) for pv in vocab.pairs if pv.table.has_channel
+                       for k, r in enumerate(pv.regions, start=1) if r.channel == 1)
     actions = invent_actions(trans, {o.name: o.type for o in objects}, vocab.none_predicates(),
                              {o.name for o in objects if o.role == ROBOT}, families, acfg,
-                             frozenset(o.name for o in objects if o.role == STATIC))
+                             frozenset(o.name for o in objects if o.role == STATIC), grasps)
     t = stage("actions", t)
     bar.close()
 

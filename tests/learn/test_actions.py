@@ -102,3 +102,27 @@ def test_soft_intersection_keeps_a_precondition_that_one_demo_missed():
     assert ("base_table_1", ("base", "table")) not in _names(strict.preconditions)
     assert ("base_table_1", ("base", "table")) in _names(soft.preconditions)
     assert ("base_table_0", ("base", "table")) not in _names(soft.preconditions)  # 1 of 5 is below 0.8
+
+
+def _lift_trace(cup: str, grasp: str):
+    """The cup, held in ``grasp``, leaves the table."""
+    held = {("gripper_can_" + grasp, ("gripper", cup)), ("holding_gripper_can", ("gripper", cup))}
+    return [frozenset(held | {("table_can_1", ("table", cup))}), frozenset(held | {("table_can_0", ("table", cup))})]
+
+
+def test_transitions_from_different_grasps_are_different_actions():
+    traces = [(i, [0, 1], _lift_trace(cup, g)) for i, (cup, g) in enumerate(
+        [("cup1", "2"), ("cup2", "2"), ("cup1", "3"), ("cup2", "3")])]
+    families = FAMILIES | {n: ("table_can_0", "table_can_1") for n in ("table_can_0", "table_can_1")}
+    grasps = frozenset({"gripper_can_2", "gripper_can_3"})
+    split = invent_actions(transitions(traces), TYPES, NONE, ROBOT, families, ActionConfig(min_support=2), STATIC,
+                           grasps)
+    assert len(split) == 2 and all(a.support == 2 for a in split)
+    assert sorted(_names(a.preconditions) & {("gripper_can_2", ("gripper", "can")), ("gripper_can_3", ("gripper", "can"))}
+                  for a in split) == [{("gripper_can_2", ("gripper", "can"))}, {("gripper_can_3", ("gripper", "can"))}]
+    # the paper's clustering (effects only): one action whose intersection names no grasp
+    merged = invent_actions(transitions(traces), TYPES, NONE, ROBOT, families,
+                            ActionConfig(min_support=2, split_by_grasp=False), STATIC, grasps)
+    assert len(merged) == 1 and merged[0].support == 4
+    assert not any(p.startswith("gripper_can_") for p, _ in merged[0].preconditions)
+    assert ("holding_gripper_can", ("gripper_extra_p1", "can_p1")) in merged[0].preconditions
