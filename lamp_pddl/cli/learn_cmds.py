@@ -54,9 +54,9 @@ def add_commands(sub) -> None:
     p.add_argument("-o", "--output", required=True, help="model directory (replaced atomically)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-demos", type=int, help="use only the first N demos")
-    p.add_argument("--precondition-fraction", type=float, default=1.0,
+    p.add_argument("--precondition-fraction", type=float, default=0.8,
                    help="an atom is a precondition if it holds before this fraction of an action's "
-                        "demonstrated transitions (default 1.0: the paper's intersection)")
+                        "demonstrated transitions (default 0.8; 1.0: the paper's intersection)")
     p.add_argument("--no-holding", action="store_true",
                    help="invent no holding_<gripper>_<type> relations from the recorded grasp (the paper's vocabulary)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")

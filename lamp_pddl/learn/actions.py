@@ -44,8 +44,10 @@ class ActionConfig:
     min_support: int = 2
     """Transitions a cluster needs to become an action (a one-off boundary flicker is noise)."""
     max_permutations: int = 5040
-    precondition_fraction: float = 1.0
-    """Fraction of a cluster's pre-states an atom must hold in to be a precondition (1.0: all)."""
+    precondition_fraction: float = 0.8
+    """Fraction of a cluster's pre-states an atom must hold in to be a precondition (1.0: all,
+    the paper's intersection). 0.8 learns Packing's identical domain and lets Cafe's placements
+    require the base at the table (true before 82 of 99 placements)."""
     split_by_grasp: bool = True
     """Cluster by the grasp a changed object is held in, too (see the module docstring)."""
 
