@@ -86,11 +86,11 @@ class TargetSampler:
     def _base_targets(self, a: str, b: str, region, state: WorldState) -> list[Pose]:
         """Base poses putting ``b`` in the base's region (the arm keeps its configuration)."""
         world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
-        out = []
+        out, turns = [], self._symmetries(b)
         for rel in self._sample_relative(a, b, region, self.cfg.candidates):
             # every equivalent orientation of a symmetric b puts the base on another side of it
             # (a table's far side is as good as its near side); a planar base stays upright
-            poses = [world[b] @ h @ rel.inverse() for h in self._symmetries(b)]
+            poses = [world[b] @ h @ rel.inverse() for h in turns]
             out += [q for q in poses if _upright(q)]
         return out
 
@@ -112,7 +112,8 @@ class TargetSampler:
             grasp = g.inverse() @ world[held]
             return self._placements(b, [world[a] @ rel for rel in self._sample_relative(a, b, region, n)], grasp, g)
         if a == self.gripper and b != held:
-            return self._nearest_turn_first([[world[b] @ h @ rel.inverse() for h in self._symmetries(b)]
+            turns = self._symmetries(b)
+            return self._nearest_turn_first([[world[b] @ h @ rel.inverse() for h in turns]
                                              for rel in self._sample_relative(a, b, region, n)], g)
         if held is not None and b == held and self._stays(a, held):
             grasp = g.inverse() @ world[held]
@@ -136,7 +137,8 @@ class TargetSampler:
             regions = [r for r in self.view.model.regions.get(types, ()) if r.channel == 1]
         world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
         n, g = self.cfg.candidates, self._links(state)[self.gripper]
-        per_region = [[[world[obj] @ h @ rel.inverse() for h in self._symmetries(obj)]
+        turns = self._symmetries(obj)
+        per_region = [[[world[obj] @ h @ rel.inverse() for h in turns]
                        for rel in self._sample_relative(self.gripper, obj, r, n)] for r in regions]
         return self._nearest_turn_first(_interleave(per_region), g)
 
@@ -193,8 +195,8 @@ class TargetSampler:
         ob = self.view.objects[self.view.index(b)]
         if not ob.flip:
             return [t @ grasp.inverse() for t in self._spins(b, targets)]
-        return self._nearest_turn_first([[t @ h @ grasp.inverse() for h in self._symmetries(b)] for t in targets],
-                                        gripper)
+        turns = self._symmetries(b)
+        return self._nearest_turn_first([[t @ h @ grasp.inverse() for h in turns] for t in targets], gripper)
 
     @staticmethod
     def _nearest_turn_first(groups: list[list[Pose]], gripper: Pose) -> list[Pose]:

@@ -12,7 +12,6 @@ from lamp_pddl.domains.base import ScriptedDemo
 from lamp_pddl.domains.cafe.route import route
 from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp, TiagoScript, pick_poses
 from lamp_pddl.errors import IKFailure
-from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.support import check_support
 from lamp_pddl.task import RegionGoal, Task, goal_satisfied
@@ -105,20 +104,14 @@ def test_route_goes_around_footprints():
     assert len(route((0.0, 0.7), (0.0, 2.0), [box], 0.25, bounds)) == 2
 
 
-def test_side_grasp_leaves_the_hand_clear_and_is_within_reach():
+def test_side_grasp_leaves_the_hand_clear_and_is_within_reach(object_in_hand):
     """The can at the grasp offset touches neither palm nor fingers, is graspable, and carries.
 
     (Needs a collision model of the hand's own links: the URDF's 0.2 m hand_safety_box would
     cover every point within the backend's 3 cm grasp reach of the tool point.)"""
     task = DOMAIN.training_task(np.random.default_rng(0))
     b = _backend(task)
-    home = b.home()
-    home[:3] = task.initial.joints[:3]
-    tool = b.forward_kinematics(home, ["gripper"])["gripper"]
-    q = b.inverse_kinematics("gripper", GRASP.tool_pose((*tool.position[:2], 1.0), float(home[2])), q_seed=home)
-    tool = b.forward_kinematics(q, ["gripper"])["gripper"]
-    centre = tool.transform_points(np.array([GRASP.offset]))[0]
-    b.set_state(b.get_state().with_joints(q).with_pose("can1", Pose(tuple(centre))))
+    q = object_in_hand(b, "can1", GRASP, task.initial.joints)
     assert not b.in_collision(), b.colliding_pairs()
     b.grasp("gripper", "can1")
     carry = np.array(q)

@@ -12,7 +12,6 @@ from lamp_pddl.domains.base import FailurePlan, ScriptedDemo, run_script
 from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp, TiagoScript, pick_poses
 from lamp_pddl.domains.dinner import GRASPS, marker_of
 from lamp_pddl.errors import IKFailure
-from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.support import check_support
 from lamp_pddl.shapes import Marker
@@ -123,7 +122,7 @@ def test_test_task_sizes_are_checked():
 
 
 @pytest.mark.parametrize("obj", ["bowl1", "glass1"])
-def test_grasps_leave_the_hand_clear_and_are_within_reach(obj):
+def test_grasps_leave_the_hand_clear_and_are_within_reach(obj, object_in_hand):
     """The object at its grasp offset touches neither palm nor fingers, is graspable, and carries.
 
     (Needs a collision model of the hand's own links: the URDF's 0.2 m hand_safety_box would
@@ -131,13 +130,7 @@ def test_grasps_leave_the_hand_clear_and_are_within_reach(obj):
     task = DOMAIN.training_task(np.random.default_rng(0))
     grasp = _grasp(task, obj)
     b = _backend(task)
-    home = b.home()
-    home[:3] = task.initial.joints[:3]
-    tool = b.forward_kinematics(home, ["gripper"])["gripper"]
-    q = b.inverse_kinematics("gripper", grasp.tool_pose((*tool.position[:2], 1.0), float(home[2])), q_seed=home)
-    tool = b.forward_kinematics(q, ["gripper"])["gripper"]
-    centre = tool.transform_points(np.array([grasp.offset]))[0]
-    b.set_state(b.get_state().with_joints(q).with_pose(obj, Pose(tuple(centre))))
+    q = object_in_hand(b, obj, grasp, task.initial.joints)
     assert not b.in_collision(), b.colliding_pairs()
     b.grasp("gripper", obj)
     carry = np.array(q)

@@ -93,13 +93,12 @@ relations:
 }
 
 
-def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path):
+def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path, object_in_hand):
     # a learned placement need not say where the base must stand (no demo-supported region of
     # the base at every surface); the refiner then drives the base to where whole-body IK puts
     # it, with the arm as it is, and moves the arm from there
     from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp
     from lamp_pddl.expert import load_expert
-    from lamp_pddl.geometry import Pose
 
     for name, text in CAFE_EXPERT.items():
         (tmp_path / name).write_text(text)
@@ -109,14 +108,7 @@ def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path):
     b = create_backend()
     b.load(task.scene)
     b.set_state(task.initial)
-    grasp = Grasp.for_cylinder(task.scene.body("can1").shape, "side")
-    home = b.home()
-    home[:3] = task.initial.joints[:3]
-    tool = b.forward_kinematics(home, ["gripper"])["gripper"]
-    q = b.inverse_kinematics("gripper", grasp.tool_pose((*tool.position[:2], 1.0), float(home[2])), q_seed=home)
-    tool = b.forward_kinematics(q, ["gripper"])["gripper"]
-    centre = tool.transform_points(np.array([grasp.offset]))[0]
-    b.set_state(b.get_state().with_joints(q).with_pose("can1", Pose(tuple(centre))))
+    q = object_in_hand(b, "can1", Grasp.for_cylinder(task.scene.body("can1").shape, "side"), task.initial.joints)
     b.grasp("gripper", "can1")
     carry = np.array(q)
     carry[3:] = CARRY_ARM["side"]
