@@ -9,7 +9,7 @@ Surfaces are solid blocks down to the floor (the base cannot drive under them).
 Training (Tiago): the one can of the training scene stands at a random spot on a random
 surface; the robot, tucked, stands at a random pose in the aisle. The demo drives to the source
 surface, side-grasps the can, lifts it and pulls it in over the base, drives to a random spot on
-another surface, puts it down (1 mm above the top), retreats and tucks (see
+another surface, puts it down (1 mm above the top), retreats, tucks and drives back into the aisle (see
 :mod:`lamp_pddl.domains.cafe.tiago`). Goal: the can rests on the target surface.
 
 Test tasks (Tiago): 2 to 24 cans on 2 to 6 surfaces, every can to another surface, cans at
@@ -113,7 +113,8 @@ class CafeDomain:
         src = _supporting_surface(scene, task.initial.poses[can])
         dst = _surface(scene, target)
         xy = spot_on(dst, demo.rng, SPOT_MARGIN)
-        return pick_and_place(demo, can, src, dst, xy, Grasp.for_cylinder(scene.body(can).shape, "side"))
+        return pick_and_place(demo, can, src, dst, xy, Grasp.for_cylinder(scene.body(can).shape, "side"),
+                              park=START_REGION)
 
     # ------------------------------------------------------------------ test tasks
     LAYOUTS = ((2, 2, 0), (3, 2, 0), (4, 3, 0), (5, 3, 0), (6, 4, 0), (8, 4, 0), (8, 4, 1), (8, 4, 2),

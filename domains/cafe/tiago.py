@@ -20,7 +20,8 @@ against the palm's ``+y`` face, with the tool point within the backend's 3 cm gr
 the furniture: :mod:`~lamp_pddl.domains.cafe.route`) to a base placement facing the nearest edge
 of the source surface; move the arm (torso + arm, base parked) to the
 pre-grasp, approach, grasp, lift, pull the object in to a carry pose inside the base footprint;
-drive to the target surface; pre-place, lower to 1 mm above the surface, release, retreat, tuck.
+drive to the target surface; pre-place, lower to 1 mm above the surface, release, retreat, tuck;
+drive back to where robots wait (the domain's start region).
 Base placements are sampled and kept only if every arm pose at that placement has a
 collision-free IK solution, so a demo rarely fails for lack of reach.
 """
@@ -244,8 +245,14 @@ def place_poses(grasp: Grasp, centre) -> Callable[[float], list[Pose]]:
 
 
 def pick_and_place(demo, obj: str, source: FixedObject, target: FixedObject, target_xy: np.ndarray,
-                   grasp: Grasp) -> list[Callable[[], None]]:
-    """The scripted segments moving ``obj`` from ``source`` to ``target_xy`` on ``target``."""
+                   grasp: Grasp, park=None) -> list[Callable[[], None]]:
+    """The scripted segments moving ``obj`` from ``source`` to ``target_xy`` on ``target``.
+
+    ``park`` ((x_lo, y_lo), (x_hi, y_hi)): after tucking, drive back to a random pose in this
+    region (where the robot started), as a robot does when the delivery is done. Without it a
+    demo never shows the base leaving a surface empty-handed, and a learned model cannot fetch
+    a second object from anywhere but where it stands.
+    """
     script = TiagoScript(demo)
     b = demo.backend
     height = b.scene.body(obj).shape.height
@@ -274,7 +281,8 @@ def pick_and_place(demo, obj: str, source: FixedObject, target: FixedObject, tar
         lambda: demo.release(),
         lambda: script.arm_to(plan["place_q"][2]),  # retreat
         script.tuck,
-    ]
+    ] + ([lambda: script.drive(np.array([*demo.rng.uniform(*park), demo.rng.uniform(-np.pi, np.pi)]))]
+         if park is not None else [])
 
 
 __all__ = ["BASE_JOINTS", "CARRY_ARM", "Grasp", "TiagoScript", "base_candidate", "nearest_edge", "pick_and_place",

@@ -135,7 +135,7 @@ class DinnerDomain:
         (obj, target), = task.goal.targets
         side, dining = (next(f for f in task.scene.fixed if f.name == n) for n in ("side_table", "dining_table"))
         grasp = Grasp.for_cylinder(task.scene.body(obj).shape, GRASPS[_kind(obj)])
-        return pick_and_place(demo, obj, side, dining, np.array(target.position[:2]), grasp)
+        return pick_and_place(demo, obj, side, dining, np.array(target.position[:2]), grasp, park=START_REGION)
 
     # ------------------------------------------------------------------ test tasks
     LAYOUTS = ((1, 0, 0), (0, 1, 0), (1, 1, 0), (2, 1, 0), (1, 2, 0), (2, 2, 0), (2, 2, 1), (3, 2, 0),
