@@ -89,10 +89,13 @@ class Domain:
 
     @property
     def requirements(self) -> tuple[str, ...]:
-        """``:strips :typing``, plus ``:negative-preconditions`` / ``:equality`` only when used."""
+        """``:strips :typing``, plus ``:negative-preconditions`` / ``:equality`` / conditional
+        effects (for resets) only when used."""
         req = [":strips", ":typing"]
         req += [":negative-preconditions"] if any(op.negative_preconditions for op in self.operators) else []
-        req += [":equality"] if any(op.inequalities for op in self.operators) else []
+        resets = any(op.resets for op in self.operators)
+        req += [":equality"] if resets or any(op.inequalities for op in self.operators) else []
+        req += [":conditional-effects", ":universal-preconditions"] if resets else []
         return tuple(req)
 
     def to_pddl(self) -> str:

@@ -8,7 +8,7 @@ or ``PYTHONHASHSEED``. Conversion to unified-planning (planners, PDDL files) is 
 :mod:`lamp_pddl.pddl.up_bridge`. Learned classifiers and samplers are not stored here; other
 modules look them up by predicate name.
 
-Semantics: typed STRIPS with negative preconditions. ``Type.parent`` None means ``object``.
+Semantics: typed STRIPS with negative preconditions, plus the solver's :class:`Reset` effects. ``Type.parent`` None means ``object``.
 An argument fits a parameter type when its type is that type or a descendant. An atom built
 without a domain knows only each type's direct parent, so it accepts what it cannot decide;
 Domain and Problem check every atom again against the full hierarchy.
@@ -200,6 +200,56 @@ class GroundAtom:
 
 
 @dataclass(frozen=True, order=True)
+class Reset:
+    """A universal side effect: for every object ``?o`` (not a parameter) with
+    ``predicate(parameter, ?o)`` true before the action (``parameter`` at ``position``), the action
+    makes it false and ``none(parameter, ?o)`` true.
+
+    Why: a learned action names only the objects whose relations changed in the demos. Driving the
+    base to one can also takes every other can out of reach, which one-can demos cannot show; the
+    solver adds the resets it observes while refining (:mod:`lamp_pddl.solve.repair`). Printed as
+    ``(forall (?o - t) (when ...))``, so an operator with resets needs conditional effects.
+    """
+
+    predicate: Predicate
+    none: Predicate
+    parameter: Variable
+    position: int
+    unless: tuple[tuple[Predicate, Variable], ...] = ()
+    """``(p, v)``: spare an ``?o`` with ``p(v, ?o)`` (a can the gripper ``v`` holds moves with the
+    base, so driving keeps it in reach)."""
+
+    def __post_init__(self):
+        object.__setattr__(self, "unless", tuple(sorted(set(self.unless))))
+        for p, v in self.unless:
+            if p.arity != 2 or p.types[1] != self.predicate.types[1 - self.position]:
+                raise ValueError(f"reset {self.predicate.name}: 'unless' {p.name} must relate a parameter to the "
+                                 f"reset object")
+        if self.predicate.arity != 2 or self.none.types != self.predicate.types or self.position not in (0, 1):
+            raise ValueError(f"reset {self.predicate.name} -> {self.none.name}: needs two binary predicates over "
+                             f"the same types and position 0 or 1")
+        if not is_subtype(self.parameter.type, self.predicate.types[self.position], unknown=True):
+            raise ValueError(f"reset {self.predicate.name}: {self.parameter} - {self.parameter.type.name} cannot be "
+                             f"argument {self.position}")
+
+    @property
+    def other_type(self) -> Type:
+        return self.predicate.types[1 - self.position]
+
+    def args(self, other):
+        return (self.parameter, other) if self.position == 0 else (other, self.parameter)
+
+    def pddl(self, parameters: tuple[Variable, ...]) -> str:
+        names = {p.name for p in parameters}
+        var = next(Variable(n, self.other_type) for n in (f"other{i}" for i in itertools.count()) if n not in names)
+        cond = [self.predicate(*self.args(var)).pddl()]
+        cond += [f"(not (= {var} {p}))" for p in parameters if p.type == var.type]
+        cond += [f"(not {p(v, var).pddl()})" for p, v in self.unless]
+        return (f"(forall ({var} - {var.type.name}) (when (and {' '.join(cond)}) "
+                f"(and (not {self.predicate(*self.args(var)).pddl()}) {self.none(*self.args(var)).pddl()})))")
+
+
+@dataclass(frozen=True, order=True)
 class LiftedOperator:
     """A STRIPS action schema.
 
@@ -216,9 +266,15 @@ class LiftedOperator:
     delete_effects: frozenset[LiftedAtom]
     negative_preconditions: frozenset[LiftedAtom] = frozenset()
     distinct_parameters: bool = True
+    resets: tuple[Reset, ...] = ()
 
     def __post_init__(self):
         check_pddl_name(self.name, "operator.name")
+        object.__setattr__(self, "resets", tuple(sorted(set(self.resets))))
+        for r in self.resets:
+            for v in (r.parameter, *(v for _, v in r.unless)):
+                if v not in self.parameters:
+                    raise ValueError(f"operator {self.name}: reset {r.predicate.name} uses {v}, not a parameter")
         object.__setattr__(self, "parameters", tuple(self.parameters))
         if not all(isinstance(p, Variable) for p in self.parameters):
             raise ValueError(f"operator {self.name}: parameters must be Variables, got {self.parameters!r}")
@@ -257,6 +313,7 @@ class LiftedOperator:
         pre += [f"(not (= {a} {b}))" for a, b in self.inequalities]
         eff = [a.pddl() for a in _sorted_atoms(self.add_effects)]
         eff += [f"(not {a.pddl()})" for a in _sorted_atoms(self.delete_effects)]
+        eff += [r.pddl(self.parameters) for r in self.resets]
         # :precondition is optional in PDDL, but the `pddl` package and pddl4j require it
         return "\n".join([f" (:action {self.name}", f"  :parameters ({params})",
                           f"  :precondition (and {' '.join(pre)})", f"  :effect (and {' '.join(eff)}))"])
@@ -276,8 +333,11 @@ class LiftedOperator:
         for a, b in self.inequalities:
             if sub[a] == sub[b]:
                 raise ValueError(f"operator {self.name}: {a} and {b} must be different objects, both are {sub[a]}")
+        resets = tuple((r.predicate, r.none, sub[r.parameter], r.position,
+                        frozenset(o for v, o in sub.items() if v.type == r.other_type),
+                        tuple((p, sub[v]) for p, v in r.unless)) for r in self.resets)
         return GroundOperator(self, objects, *(frozenset(x.ground(sub) for x in getattr(self, attr))
-                                               for attr in _ATOM_SETS))
+                                               for attr in _ATOM_SETS), resets)
 
 
 @dataclass(frozen=True, order=True)
@@ -290,10 +350,24 @@ class GroundOperator:
     negative_preconditions: frozenset[GroundAtom]
     add_effects: frozenset[GroundAtom]
     delete_effects: frozenset[GroundAtom]
+    resets: tuple = ()
+    """Per :class:`Reset`: (predicate, none, bound object, position, parameter objects it spares,
+    ``unless`` bound: (predicate, object))."""
 
     @property
     def name(self) -> str:
         return self.operator.name
+
+    def reset_atoms(self, state) -> tuple[frozenset[GroundAtom], frozenset[GroundAtom]]:
+        """What the resets delete and add in ``state`` (conditions read in the state before)."""
+        gone, new = set(), set()
+        for pred, none, obj, pos, spared, unless in self.resets:
+            for a in state:
+                if a.predicate == pred and a.objects[pos] == obj and a.objects[1 - pos] not in spared \
+                        and not any(GroundAtom(p, (g, a.objects[1 - pos])) in state for p, g in unless):
+                    gone.add(a)
+                    new.add(GroundAtom(none, a.objects))
+        return frozenset(gone), frozenset(new)
 
     def applicable(self, state: frozenset[GroundAtom]) -> bool:
         """Every precondition holds and no negative precondition does."""
@@ -308,7 +382,8 @@ class GroundOperator:
             missing = _sorted_atoms(self.preconditions - state) + _sorted_atoms(self.negative_preconditions & state)
             raise ValueError(f"{self.pddl()} is not applicable: {missing[0]} "
                              f"{'is missing' if missing[0] in self.preconditions else 'holds'}")
-        return frozenset((frozenset(state) - self.delete_effects) | self.add_effects)
+        gone, new = self.reset_atoms(state)
+        return frozenset((frozenset(state) - self.delete_effects - gone) | new | self.add_effects)
 
     def pddl(self) -> str:
         """The plan-line form ``(pick g c1 s1)``."""

@@ -118,6 +118,15 @@ def to_up(domain: Domain, problem: Problem | None = None) -> upm.Problem:
             action.add_effect(fexp(atom), True)
         for atom in _sorted_atoms(op.delete_effects):
             action.add_effect(fexp(atom), False)
+        for r in op.resets:
+            var = upm.Variable("reset_other", utype(r.other_type), env)
+            cells = r.args(var)
+            pair = [args[c] if isinstance(c, Variable) else c for c in cells]
+            cond = em.And(fluents[r.predicate.name](*pair),
+                          *[em.Not(em.Equals(var, args[v])) for v in op.parameters if v.type == r.other_type],
+                          *[em.Not(fluents[p.name](args[v], var)) for p, v in r.unless])
+            action.add_effect(fluents[r.predicate.name](*pair), False, cond, forall=[var])
+            action.add_effect(fluents[r.none.name](*pair), True, cond, forall=[var])
         up.add_action(action)
     if problem is not None:
         for atom in _sorted_atoms(problem.init):

@@ -24,7 +24,9 @@ refiner backtracks to the previous step's next sample; ``None`` means the plan h
 within the budget. When a refined step leaves the world where the *rest of the plan* no longer
 applies (the learned effects missed a side effect), refinement stops and reports the
 divergence, so the solver can replan from the abstraction of the real state. A drive must keep
-what later steps need from the base. Candidate targets come from
+what later steps need from the base; when no base pose does and what it loses lifts to a reset
+of the action (:mod:`lamp_pddl.solve.repair`), the drive is taken and reported for the solver
+to repair the action and replan. Candidate targets come from
 :mod:`lamp_pddl.solve.targets`. Every motion comes from the backend's motion planner.
 """
 from __future__ import annotations
@@ -39,6 +41,7 @@ from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.repair import liftable, reset_atoms
 from lamp_pddl.solve.targets import TargetSampler
 
 
@@ -90,6 +93,9 @@ class Refiner(TargetSampler):
         self.rng = np.random.default_rng(cfg.seed)
         self.gripper = backend.grippers[0]
         self.divergence: tuple[int, list[Segment], WorldState] | None = None
+        self.observed: tuple | None = None
+        """(plan step, lifted lost atoms) of the drive that diverged, when it lost relations
+        later steps needed (see :meth:`_drive_losing`)."""
         self._body = {v: k for k, v in view.pddl_names().items()}
         """PDDL object name -> body name (plan steps name PDDL objects, abstractions bodies)."""
 
@@ -98,6 +104,7 @@ class Refiner(TargetSampler):
         """Segments (one per step) realising ``plan`` from ``start``, or None (also at ``deadline``)."""
         self._deadline = deadline if deadline is not None else self.cfg.deadline
         self.divergence = None
+        self.observed = None
         n = len(plan)
         states = [start]
         segments: list[Segment] = []
@@ -120,7 +127,8 @@ class Refiner(TargetSampler):
                 continue
             tries[i] += 1
             self.stats.samples += 1
-            seg = self._attempt(plan[i], states[i], later[i])
+            seg = self._attempt(plan[i], states[i], later[i],
+                                self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set())
             if seg is None:
                 continue
             if i + 1 < n and not self.rest_applicable(plan[i + 1:], seg.states[-1]):
@@ -132,6 +140,7 @@ class Refiner(TargetSampler):
                                    seg.states[-1])
                 self.stats.fail("next step's preconditions false in the refined state")
                 return None
+            self.observed = None  # what the step lost was not needed after all
             segments.append(seg)
             states.append(seg.states[-1])
             i += 1
@@ -152,7 +161,8 @@ class Refiner(TargetSampler):
         for step in steps:
             if not self._named(step.preconditions) <= atoms:
                 return False
-            atoms = (atoms - self._named(step.delete_effects)) | self._named(step.add_effects)
+            gone, new = reset_atoms(step, atoms, self._body)
+            atoms = (atoms - self._named(step.delete_effects) - gone) | new | self._named(step.add_effects)
         return True
 
     def _named(self, atoms) -> set:
@@ -175,7 +185,8 @@ class Refiner(TargetSampler):
         return (self._named(step.add_effects) | set(keep)) <= atoms and not (self._named(step.delete_effects) & atoms)
 
     # ------------------------------------------------------------------ one try
-    def _attempt(self, step, state: WorldState, later: set = frozenset()) -> Segment | None:
+    def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set = frozenset()) -> Segment | None:
+        """One try at ``step``; ``then``: what a release right after it must add (see :meth:`_predicted`)."""
         self.backend.set_state(state)
         # what the model predicts a drive leaves alone and a later step needs must survive it (a
         # drive to the table that loses the can from reach would break the pick after it). Only
@@ -198,14 +209,18 @@ class Refiner(TargetSampler):
                 for pose in target:
                     if self._out_of_time():
                         return None
-                    if not self._predicted(step, state, pose, kind, keep):
+                    if not self._predicted(step, state, pose, kind, keep, then=then if kind == "move" else ()):
                         continue
                     seg = self._drive(pose) if kind == "drive" else self._move(pose)
                     if seg is not None and self.accepted(step, seg.states[-1], keep):
                         return seg
                     self.backend.set_state(state)
                 if kind == "move" and self._base_joints():
-                    seg = self._reach_with_base(step, state, target, keep)
+                    seg = self._reach_with_base(step, state, target, keep, then)
+                    if seg is not None:
+                        return seg
+                if kind == "drive" and keep:
+                    seg = self._drive_losing(step, state, target, keep)
                     if seg is not None:
                         return seg
                 self.stats.fail("no sampled pose realised the step")
@@ -219,13 +234,16 @@ class Refiner(TargetSampler):
         return seg
 
     def _predicted(self, step, state: WorldState, pose: Pose, kind: str, keep: set = frozenset(),
-                   base_free: bool = False) -> bool:
+                   base_free: bool = False, then=()) -> bool:
         """Would the step's effects on the moved bodies hold with the gripper (or base) at ``pose``?
 
         The paper's interpreter for an action is the intersection of its effect relations'
         regions; sampling one region and checking the others on the predicted poses (no IK, no
         motion) keeps only candidates in that intersection. ``base_free``: the base may still
-        move (whole-body reach), so relations of the base are not predicted.
+        move (whole-body reach), so relations of the base are not predicted. ``then``: the add
+        effects of a release right after this step, checked with the hand emptied (the release
+        moves nothing, so where the placement leaves the hand is where its effects must hold:
+        the open hand "at the table" as well as "at the can").
         """
         links = dict(self._links(state))
         held = state.held.get(self.gripper)
@@ -248,7 +266,48 @@ class Refiner(TargetSampler):
             return {a for a in xs if set(a[1]) & moved and not set(a[1]) & skip}
 
         add, dele = checked(self._named(step.add_effects)), checked(self._named(step.delete_effects))
+        if then and held and not checked(then) <= self.view.abstract(
+                WorldState(poses, state.joints, {**state.held, self.gripper: None}), links):
+            return False
         return (add | checked(keep)) <= atoms and not (dele & atoms)
+
+    def _release_adds(self, step, state: WorldState) -> set:
+        """The named add effects of ``step`` if it releases what the gripper holds in ``state``."""
+        held = state.held.get(self.gripper)
+        if held is None:
+            return set()
+        body = self._body
+        for atom in step.delete_effects:  # a learned release: "holding" goes
+            if atom.predicate.name.startswith("holding_") and [body[o.name] for o in atom.objects] == [self.gripper,
+                                                                                                     held]:
+                return self._named(step.add_effects)
+        for atom in step.add_effects:  # or the hand's relation to the object changes to "holds nothing"
+            args = [body[o.name] for o in atom.objects]
+            if args == [self.gripper, held]:
+                region = self._region_atom(atom.predicate.name, *args)
+                if region is not None and region.channel == 0:
+                    return self._named(step.add_effects)
+        return set()
+
+    def _drive_losing(self, step, state: WorldState, targets: list[Pose], keep: set) -> Segment | None:
+        """A drive realising the step's own effects (the paper's acceptance) but losing some of
+        ``keep``: taken only when every lost atom lifts to a reset of the action
+        (:mod:`lamp_pddl.solve.repair`), recorded in ``observed`` for the solver to repair and
+        replan with; resampling cannot keep what no base pose keeps."""
+        bodies = [self._body[o.name] for o in step.objects]
+        for pose in targets:
+            if self._out_of_time():
+                return None
+            if not self._predicted(step, state, pose, "drive"):
+                continue
+            seg = self._drive(pose)
+            if seg is not None and self.accepted(step, seg.states[-1]):
+                items = liftable(bodies, set(keep) - self.view.abstract(seg.states[-1], seg.links[-1]))
+                if items is not None:
+                    self.observed = (step, items)
+                    return seg
+            self.backend.set_state(state)
+        return None
 
     def _grasp(self, step, state: WorldState, obj: str) -> Segment | None:
         """Attach ``obj``, first moving to a learned grasp pose if the gripper is not at one.
@@ -302,7 +361,8 @@ class Refiner(TargetSampler):
         base = tuple(n for n in b.joint_names if n not in b.arm_joints)
         return base if len(base) == 3 else ()
 
-    def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set) -> Segment | None:
+    def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set,
+                         then: set = frozenset()) -> Segment | None:
         """An arm move the arm cannot reach from where the base stands: whole-body IK chooses a
         base pose, the base drives there (the arm as it is, as in the demos), then the arm moves.
 
@@ -316,7 +376,7 @@ class Refiner(TargetSampler):
         for pose in targets:
             if tried >= self.cfg.base_reach_candidates or self._out_of_time():
                 break
-            if not self._predicted(step, state, pose, "move", keep, base_free=True):
+            if not self._predicted(step, state, pose, "move", keep, base_free=True, then=then):
                 continue
             tried += 1
             b.set_state(state)

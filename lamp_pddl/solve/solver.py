@@ -14,7 +14,7 @@ is planned again; refinement rejects what is geometrically infeasible.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -25,6 +25,7 @@ from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.refine import RefineConfig, Refiner
+from lamp_pddl.solve.repair import describe, resets_for, with_resets
 
 
 @dataclass(frozen=True)
@@ -56,6 +57,8 @@ class SolveResult:
     validation: dict[str, Any] | None = None
     detail: str = ""
     dropped_goals: tuple[str, ...] = ()
+    repairs: dict[str, frozenset] = field(default_factory=dict)
+    """Operator name -> the resets refinement showed it has (:mod:`lamp_pddl.solve.repair`)."""
     """Goal relations no learned action can add (and not true initially): left to the geometric check."""
 
     def to_json(self) -> dict[str, Any]:
@@ -63,16 +66,16 @@ class SolveResult:
                 "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
                 "plans_tried": self.plans_tried, "replans": self.replans, "samples": self.samples, "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
+                "repairs": sorted(describe(op, r) for op, rs in self.repairs.items() for r in rs),
                 "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
                 "detail": self.detail}
 
 
 def relax(domain, drop: set[str]):
     """``domain`` with every precondition atom of the predicates in ``drop`` removed."""
-    from lamp_pddl.pddl.structs import Domain, LiftedOperator
+    from lamp_pddl.pddl.structs import Domain
 
-    ops = [LiftedOperator(op.name, op.parameters, frozenset(a for a in op.preconditions if a.predicate.name not in drop),
-                          op.add_effects, op.delete_effects, op.negative_preconditions, op.distinct_parameters)
+    ops = [replace(op, preconditions=frozenset(a for a in op.preconditions if a.predicate.name not in drop))
            for op in domain.operators]
     return Domain(domain.name, domain.types, domain.predicates, tuple(ops), domain.constants)
 
@@ -125,8 +128,9 @@ class Solver:
         order = relaxation_order(self.model, domain)
         dropped: list[str] = []
         while True:
-            planning_domain = relax(domain, set(dropped)) if dropped else domain
+            planning_domain = with_resets(relax(domain, set(dropped)) if dropped else domain, result.repairs)
             found_any = False
+            repairs_before = sum(map(len, result.repairs.values()))
             t = time.monotonic()
             try:
                 for plan in self.planner.plans(planning_domain, _rebind(problem, planning_domain), cfg.k,
@@ -147,12 +151,16 @@ class Solver:
                         return self._finish(result, done[0], done[1], backend, task, dropped, t0)
                     if time.monotonic() > deadline and result.plans_tried < cfg.k:
                         return self._end(result, "timeout", dropped, t0, refiner)
+                    if sum(map(len, result.repairs.values())) > repairs_before:
+                        break  # the rest of these plans may rely on what the repair took away
                     t = time.monotonic()
                 times["task_planning"] += time.monotonic() - t
             except PlannerTimeout as exc:
                 times["task_planning"] += time.monotonic() - t
                 result.detail = str(exc)
                 return self._end(result, "timeout", dropped, t0, refiner)
+            if found_any and sum(map(len, result.repairs.values())) > repairs_before:
+                continue  # plan again with the repaired actions, at the same relaxation
             if found_any:
                 return self._end(result, "refinement_failed", dropped, t0, refiner)
             if len(dropped) >= min(cfg.max_relaxations, len(order)) or time.monotonic() > deadline:
@@ -170,22 +178,33 @@ class Solver:
         if div is None or depth >= self.config.max_replans or time.monotonic() > ctx.deadline:
             return None
         _, done_segments, state = div
+        if ctx.refiner.observed is not None:
+            step, items = ctx.refiner.observed
+            new = resets_for(ctx.domain, step.name, items) - result.repairs.get(step.name, frozenset())
+            if new:
+                result.repairs[step.name] = result.repairs.get(step.name, frozenset()) | new
+                ctx.domain = with_resets(ctx.domain, {step.name: new})
         done_plan = prefix_plan + list(plan[:len(done_segments)])
         links = ctx.backend.forward_kinematics(np.array(state.joints))
         _, now = ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
-        replan = _rebind_init(ctx.problem, ctx.domain, now.init)
         result.replans += 1
         try:
-            for plan2 in self.planner.plans(ctx.domain, replan, self.config.replan_k,
-                                            max(1.0, ctx.deadline - time.monotonic())):
-                got = self._refine(ctx, plan2, state, done_plan, prefix_segments + done_segments, depth + 1, result)
-                if got is not None:
-                    return got
-                if time.monotonic() > ctx.deadline:
+            while True:
+                domain = ctx.domain
+                for plan2 in self.planner.plans(domain, _rebind_init(ctx.problem, domain, now.init),
+                                                self.config.replan_k, max(1.0, ctx.deadline - time.monotonic())):
+                    got = self._refine(ctx, plan2, state, done_plan, prefix_segments + done_segments, depth + 1,
+                                       result)
+                    if got is not None:
+                        return got
+                    if time.monotonic() > ctx.deadline:
+                        return None
+                    if ctx.domain is not domain:
+                        break  # repaired further on: plan again from here with the repaired actions
+                else:
                     return None
         except PlannerTimeout:
             return None
-        return None
 
     def _end(self, result: SolveResult, status: str, dropped, t0, refiner) -> SolveResult:
         result.status = status

@@ -77,6 +77,9 @@ class TargetSampler:
                  if not (self._is_base(a) and b not in (self.gripper, held))]
         if region_atoms:  # the step must reach a region (no usable sample: an empty list)
             return "move", _interleave(moves)
+        if any(len(a.objects) == 2 and a.predicate.name.endswith("_0") and self._is_base(body[a.objects[0].name])
+               and body[a.objects[1].name] not in (self.gripper, held) for a in step.add_effects):
+            return "drive", self._base_leave_targets(state)  # the base leaves a surface
         return "move", self._leave_targets(state)
 
     def _is_base(self, name: str) -> bool:
@@ -277,6 +280,23 @@ class TargetSampler:
             scores.append((count, float(np.linalg.norm(c[:2] - centre[:2]))))
         order = sorted(range(len(rels)), key=lambda i: (-scores[i][0], -scores[i][1], i))
         return [rels[i] for i in order]
+
+    def _base_leave_targets(self, state: WorldState) -> list[Pose]:
+        """Base poses 0.4-1.2 m from where it stands, backing away from what it faces (the demos
+        drive off to anywhere; what must hold there is checked on each candidate)."""
+        links = self._links(state)
+        here = next(links[n] for n in links if n != self.gripper and n in self.view.vocabulary.index
+                    and self._is_base(n))
+        (x, y, _), q = here.position, here.quaternion
+        yaw = float(np.arctan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] ** 2 + q[2] ** 2)))
+        out = []
+        for _ in range(self.cfg.candidates):
+            heading = yaw + np.pi + self.rng.uniform(-np.pi / 2, np.pi / 2)
+            d = self.rng.uniform(0.4, 1.2)
+            turn = yaw + self.rng.uniform(-np.pi, np.pi)
+            out.append(Pose((x + d * np.cos(heading), y + d * np.sin(heading), 0.0),
+                            (0.0, 0.0, float(np.sin(turn / 2)), float(np.cos(turn / 2)))))
+        return out
 
     def _leave_targets(self, state: WorldState) -> list[Pose]:
         g = self._links(state)[self.gripper]

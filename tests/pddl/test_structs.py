@@ -4,8 +4,8 @@ import random
 import pytest
 
 from lamp_pddl.errors import PddlNameError
-from lamp_pddl.pddl import (Domain, GroundAtom, LiftedAtom, LiftedOperator, Object, Predicate, Problem, Type,
-                            Variable, is_subtype)
+from lamp_pddl.pddl import (Domain, GroundAtom, LiftedAtom, LiftedOperator, Object, Predicate, Problem, Reset,
+                            Type, Variable, is_subtype)
 
 from cans import (C, C1, C2, CAN, DOMAIN, EMPTY, FROM, G, G1, GRIPPER, HOLDING, MOVE, ON, PICK,  # noqa: E402,F401
                   PROBLEM, S, S1, S2, SURFACE, TO)
@@ -199,3 +199,50 @@ def test_type_hierarchy_constants_and_problem_validation():
         Problem("p", domain, (m1,), {on_top(m1, Object("s9", SURFACE))}, set())
     with pytest.raises(ValueError, match="two objects or constants named 'table'"):
         Problem("p", domain, (table,), set(), set())
+
+
+# a base and cans: driving to one can takes every other can out of reach (a solver repair)
+BASE = Type("base")
+NEAR, FAR = Predicate("base_can_1", (BASE, CAN)), Predicate("base_can_0", (BASE, CAN))
+B, B1 = Variable("b", BASE), Object("b1", BASE)
+DRIVE = LiftedOperator("drive", (B, C), {FAR(B, C)}, {NEAR(B, C)}, {FAR(B, C)}, resets=(Reset(NEAR, FAR, B, 0),))
+
+
+def test_a_reset_prints_a_universal_conditional_effect_and_needs_its_requirements():
+    assert DRIVE.pddl().endswith("(forall (?other0 - can) (when (and (base_can_1 ?b ?other0) (not (= ?other0 ?c))) "
+                                 "(and (not (base_can_1 ?b ?other0)) (base_can_0 ?b ?other0))))))")
+    domain = Domain("reach", (BASE, CAN), (NEAR, FAR), (DRIVE,))
+    assert ":conditional-effects" in domain.requirements and ":equality" in domain.requirements
+    assert ":conditional-effects" not in DOMAIN.requirements
+    assert DRIVE != LiftedOperator("drive", (B, C), {FAR(B, C)}, {NEAR(B, C)}, {FAR(B, C)})
+
+
+def test_a_reset_applies_to_every_other_object_in_the_relation_only():
+    c3 = Object("c3", CAN)
+    state = frozenset({NEAR(B1, C1), NEAR(B1, c3), FAR(B1, C2)})
+    after = DRIVE.ground((B1, C2)).apply(state)
+    assert after == {NEAR(B1, C2), FAR(B1, C1), FAR(B1, c3)}
+    # a can out of reach stays out of reach; the target is never reset
+    assert DRIVE.ground((B1, C1)).apply(frozenset({FAR(B1, C1), FAR(B1, C2)})) == {NEAR(B1, C1), FAR(B1, C2)}
+
+
+def test_a_bad_reset_is_refused():
+    with pytest.raises(ValueError, match="same types"):
+        Reset(NEAR, HOLDING, B, 0)
+    with pytest.raises(ValueError, match="cannot be argument 1"):
+        Reset(NEAR, FAR, B, 1)
+    with pytest.raises(ValueError, match="not a parameter"):
+        LiftedOperator("drive", (C,), set(), set(), set(), resets=(Reset(NEAR, FAR, B, 0),))
+
+
+def test_a_reset_spares_what_a_gripper_of_the_action_holds():
+    # a held can moves with the base: driving keeps it in reach
+    held = Predicate("holding_gripper_can", (GRIPPER, CAN))
+    drive = LiftedOperator("drive", (B, C, G), {FAR(B, C)}, {NEAR(B, C)}, {FAR(B, C)},
+                           resets=(Reset(NEAR, FAR, B, 0, ((held, G),)),))
+    assert "(not (holding_gripper_can ?g ?other0))" in drive.pddl()
+    state = frozenset({NEAR(B1, C1), held(G1, C1), FAR(B1, C2)})
+    assert NEAR(B1, C1) in drive.ground((B1, C2, G1)).apply(state)
+    assert FAR(B1, C1) in drive.ground((B1, C2, G1)).apply(state - {held(G1, C1)})
+    with pytest.raises(ValueError, match="must relate a parameter to the reset object"):
+        Reset(NEAR, FAR, B, 0, ((ON, G),))

@@ -157,3 +157,25 @@ def test_unsupported_constructs_name_the_culprit():
     partial.add_action(three)
     with pytest.raises(ValueError, match="action three: .* some but not all pairs"):
         from_up(partial)
+
+
+def test_fast_downward_plans_with_resets(tmp_path):
+    # the repaired drive takes every other can out of reach: "both in reach" has no plan any more
+    from lamp_pddl.pddl import Reset
+    from lamp_pddl.solve.planners import OneshotPlanner as Plans
+
+    base = Type("base")
+    near, far = Predicate("base_can_1", (base, CAN)), Predicate("base_can_0", (base, CAN))
+    b, b1 = Variable("b", base), Object("b1", base)
+    plain = LiftedOperator("drive", (b, C), {far(b, C)}, {near(b, C)}, {far(b, C)})
+    repaired = LiftedOperator("drive", (b, C), {far(b, C)}, {near(b, C)}, {far(b, C)},
+                              resets=(Reset(near, far, b, 0),))
+    for op, solvable in ((plain, True), (repaired, False)):
+        domain = Domain("reach", (base, CAN), (near, far), (op,))
+        both = Problem("both", domain, (b1, C1, C2), {far(b1, C1), far(b1, C2)}, {near(b1, C1), near(b1, C2)})
+        assert bool(list(Plans().plans(domain, both, 1, 30))) == solvable
+    one = Problem("one", domain, (b1, C1, C2), {far(b1, C1), far(b1, C2)}, {near(b1, C2)})
+    (plan,) = list(Plans().plans(domain, one, 1, 30))
+    assert [s.pddl() for s in plan] == ["(drive b1 c2)"]
+    text = write_domain_pddl(domain, tmp_path / "domain.pddl").read_text()
+    assert "forall" in text and ":conditional-effects" in text

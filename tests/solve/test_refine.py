@@ -132,3 +132,16 @@ def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path, object_in_hand
     for s in seg.states[:: max(1, len(seg.states) // 20)]:
         b.set_state(s)
         assert not b.in_collision(), b.colliding_pairs()
+
+
+def test_a_placement_followed_by_a_release_must_leave_the_hand_where_the_release_adds_hold(setup):
+    # the release moves nothing, so its effects (the open hand at the can) are checked on the
+    # placement's candidate poses, with the hand emptied
+    from lamp_pddl.scene import WorldState
+
+    refiner, task, plan = setup
+    s = task.initial
+    holding = WorldState(s.poses, s.joints, {**s.held, refiner.gripper: "can1"})
+    assert refiner._release_adds(plan[4], holding) == refiner._named(plan[4].add_effects)
+    assert refiner._release_adds(plan[3], holding) == set()  # the place is no release
+    assert refiner._release_adds(plan[4], s) == set()  # nothing held

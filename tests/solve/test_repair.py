@@ -1,0 +1,127 @@
+"""Per-solve repair: a drive that loses what later steps need is lifted to a reset of the action."""
+import numpy as np
+import pytest
+
+from lamp_pddl.domains import get_domain
+from lamp_pddl.expert import load_expert
+from lamp_pddl.pddl.structs import Problem
+from lamp_pddl.registry import create_backend
+from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.planners import OneshotPlanner
+from lamp_pddl.solve.refine import Refiner
+from lamp_pddl.solve.repair import describe, liftable, resets_for, with_resets
+from lamp_pddl.solve.solver import relax
+
+REACH_EXPERT = {
+    "domain.pddl": """(define (domain cafe_reach)
+ (:requirements :strips :typing)
+ (:types base gripper table can)
+ (:predicates (base_can_0 ?b - base ?c - can) (base_can_1 ?b - base ?c - can) (free_base_can_1 ?b - base))
+ ; drive the base until the can is in reach in front of it
+ (:action drive
+  :parameters (?b - base ?c - can)
+  :precondition (and (base_can_0 ?b ?c))
+  :effect (and (base_can_1 ?b ?c) (not (base_can_0 ?b ?c))))
+ ; needs both cans in reach at once
+ (:action compare
+  :parameters (?b - base ?c - can ?d - can)
+  :precondition (and (base_can_1 ?b ?c) (base_can_1 ?b ?d) (not (= ?c ?d)))
+  :effect (and (not (free_base_can_1 ?b)))))
+""",
+    "expert.yaml": """schema: lamp_pddl.expert/1
+domain: cafe
+relations:
+  base_can_1:
+    meaning: the can in front of the base at table height
+    position: {low: [0.55, -0.25, 0.70], high: [0.95, 0.25, 0.76]}
+""",
+}
+
+
+def test_liftable_needs_one_step_object_and_a_region_relation():
+    bodies = ["base", "can2"]
+    assert liftable(bodies, {("base_can_2", ("base", "can1"))}) == (("base_can_2", 0, 0),)
+    assert liftable(bodies, {("table_can_1", ("table1", "can2"))}) == (("table_can_1", 1, 1),)
+    assert liftable(bodies, {("base_can_2", ("base", "can2"))}) is None  # both are step objects
+    assert liftable(bodies, {("base_can_0", ("base", "can1"))}) is None  # the none relation
+    assert liftable(bodies, {("free_base_can_1", ("base",))}) is None
+    assert liftable(bodies, {("holding_gripper_can", ("gripper", "can1"))}) is None
+    assert liftable(bodies, set()) is None
+
+
+@pytest.fixture(scope="module")
+def reach(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("reach")
+    for name, text in REACH_EXPERT.items():
+        (folder / name).write_text(text)
+    model = load_expert(folder)
+    task = get_domain("cafe").test_task(2, 2, 0)  # can1 and can2 on tables across the aisle
+    b = create_backend()
+    b.load(task.scene)
+    b.set_state(task.initial)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    domain, problem = view.problem("t", view.abstract(task.initial, links), frozenset())
+    return b, view, task, domain, problem
+
+
+def test_a_drive_that_loses_a_needed_can_is_taken_reported_and_lifted(reach):
+    b, view, task, domain, problem = reach
+    objs = {o.name: o for o in problem.all_objects}
+
+    def step(name, *args):
+        return domain.operator_named(name).ground([objs[a] for a in args], domain.types)
+
+    plan = [step("drive", "base1", "can1"), step("drive", "base1", "can2"), step("compare", "base1", "can1", "can2")]
+    refiner = Refiner(b, view)
+    assert refiner.refine(plan, task.initial) is None
+    # the second drive reached can2 (no base pose keeps can1, 2.7 m away, in reach too) and the
+    # refiner stopped there, reporting what the model did not predict
+    assert refiner.divergence is not None and len(refiner.divergence[1]) == 2
+    assert refiner.observed == (plan[1], (("base_can_1", 0, 0),))
+    end = refiner.divergence[2]
+    atoms = view.abstract(end, b.forward_kinematics(np.array(end.joints)))
+    assert ("base_can_1", ("base", "can2")) in atoms and ("base_can_0", ("base", "can1")) in atoms
+
+    resets = resets_for(domain, "drive", refiner.observed[1])
+    assert [describe("drive", r) for r in resets] == ["drive: base_can_1 -> base_can_0 for every other can"]
+    repaired = with_resets(domain, {"drive": resets})
+    assert relax(repaired, {"base_can_0"}).operator_named("drive").resets == repaired.operator_named("drive").resets
+    # the learned model promised both cans in reach; the repaired one knows better (real FD)
+    near = domain.predicate_named("base_can_1")
+    both = frozenset({near(objs["base1"], objs["can1"]), near(objs["base1"], objs["can2"])})
+    for d, solvable in ((domain, True), (repaired, False)):
+        plans = list(OneshotPlanner().plans(d, Problem("t", d, problem.objects, problem.init, both), 1, 30))
+        assert bool(plans) == solvable
+    # the rest-of-plan check follows the resets too: after the repaired drive to can2, a drive
+    # back to can1 is applicable (the model now knows can1 left reach); unrepaired, it is not
+    for d, applicable in ((domain, False), (repaired, True)):
+        back = d.operator_named("drive").ground([objs["base1"], objs["can1"]], d.types)
+        assert refiner.rest_applicable([plan[1] if d is domain else
+                                        d.operator_named("drive").ground(plan[1].objects, d.types), back],
+                                       refiner.divergence[1][0].states[-1]) == applicable
+
+
+def test_a_step_that_only_leaves_a_base_region_drives_the_base_away(reach):
+    from dataclasses import replace
+
+    b, view, task, domain, problem = reach
+    objs = {o.name: o for o in problem.all_objects}
+    near, far = domain.predicate_named("base_can_1"), domain.predicate_named("base_can_0")
+    drive = domain.operator_named("drive")
+    (bv, cv) = drive.parameters
+    leave = replace(drive, name="leave", preconditions=frozenset({near(bv, cv)}), add_effects=frozenset({far(bv, cv)}),
+                    delete_effects=frozenset({near(bv, cv)}))
+    refiner = Refiner(b, view)
+    there = refiner.refine([drive.ground([objs["base1"], objs["can1"]], domain.types)], task.initial)
+    assert there is not None
+    at_can = there[-1].states[-1]
+    step = leave.ground([objs["base1"], objs["can1"]], domain.types)
+    kind, targets = refiner._plan_step(step, at_can)
+    assert kind == "drive" and len(targets) == refiner.cfg.candidates
+    here = np.array(at_can.joints[:2])
+    assert all(0.39 <= np.linalg.norm(np.array(t.position[:2]) - here) <= 1.21 for t in targets)
+    seg = refiner._attempt(step, at_can)
+    assert seg is not None, refiner.stats.failures
+    end = seg.states[-1]
+    assert ("base_can_0", ("base", "can1")) in view.abstract(end, b.forward_kinematics(np.array(end.joints)))
