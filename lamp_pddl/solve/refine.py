@@ -295,6 +295,8 @@ class Refiner(TargetSampler):
         (:mod:`lamp_pddl.solve.repair`), recorded in ``observed`` for the solver to repair and
         replan with; resampling cannot keep what no base pose keeps."""
         bodies = [self._body[o.name] for o in step.objects]
+        if self._keep_reachable(step, state, keep):
+            return None  # some base pose would do it: the model is not wrong, this try was unlucky
         for pose in targets:
             if self._out_of_time():
                 return None
@@ -308,6 +310,18 @@ class Refiner(TargetSampler):
                     return seg
             self.backend.set_state(state)
         return None
+
+    def _keep_reachable(self, step, state: WorldState, keep: set, rounds: int = 4) -> bool:
+        """Does some base pose (collisions aside) give the step's effects and keep ``keep``?
+
+        Fresh rounds of the drive's candidates (from the step's regions and the kept ones) are
+        checked by the abstraction alone; a reset is lifted only when none passes, so that one
+        unlucky round does not teach the solver a side effect the action does not have."""
+        for _ in range(rounds):
+            kind, targets = self._plan_step(step, state, keep)
+            if kind == "drive" and any(self._predicted(step, state, p, "drive", keep) for p in targets):
+                return True
+        return False
 
     def _grasp(self, step, state: WorldState, obj: str) -> Segment | None:
         """Attach ``obj``, first moving to a learned grasp pose if the gripper is not at one.
@@ -380,12 +394,18 @@ class Refiner(TargetSampler):
                 continue
             tried += 1
             b.set_state(state)
-            try:
-                q = b.inverse_kinematics(self.gripper, pose, q_seed=self._base_seed(state, pose),
-                                         config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),
-                                                         restarts=self.cfg.ik_restarts))
-            except BackendError as exc:
-                self.stats.fail(type(exc).__name__)
+            seed = self._base_seed(state, pose, step)
+            q = None
+            # first the arm alone from where the demos stood, then the whole body from there
+            for active in (tuple(n for n in names if n not in self._base_joints()), None):
+                try:
+                    q = b.inverse_kinematics(self.gripper, pose, q_seed=seed,
+                                             config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),
+                                                             restarts=self.cfg.ik_restarts, active_joints=active))
+                    break
+                except BackendError as exc:
+                    self.stats.fail(type(exc).__name__)
+            if q is None:
                 continue
             drive = self._drive_joints(np.array([q[names.index(n)] for n in self._base_joints()]))
             arm = self._move(pose) if drive is not None else None

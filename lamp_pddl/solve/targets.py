@@ -61,7 +61,11 @@ class TargetSampler:
                 return "release", b
             region_atoms.append((a, b, region))
         drives = [(a, b, r) for a, b, r in region_atoms if self._is_base(a) and b not in (self.gripper, held)]
-        if drives:
+        leaves = not region_atoms and any(
+            len(a.objects) == 2 and a.predicate.name.endswith("_0") and self._is_base(body[a.objects[0].name])
+            and body[a.objects[1].name] not in (self.gripper, held) for a in step.add_effects)
+        if drives or leaves:  # the base reaches a region, or leaves a surface
+            kept = []
             for name, args in sorted(keep):
                 if len(args) != 2:
                     continue
@@ -69,17 +73,15 @@ class TargetSampler:
                 if self._is_base(a) and b not in (self.gripper, held):
                     region = self._region_atom(name, a, b)
                     if region is not None and (a, b, region) not in drives:
-                        drives.append((a, b, region))
-            poses = _interleave([self._base_targets(a, b, r, state) for a, b, r in drives])
+                        kept.append((a, b, region))
+            poses = _interleave([self._base_targets(a, b, r, state) for a, b, r in drives + kept]
+                                + ([self._base_leave_targets(state)] if leaves else []))
             if poses:
                 return "drive", poses
         moves = [self._region_targets(a, b, r, state, held) for a, b, r in region_atoms
                  if not (self._is_base(a) and b not in (self.gripper, held))]
         if region_atoms:  # the step must reach a region (no usable sample: an empty list)
             return "move", _interleave(moves)
-        if any(len(a.objects) == 2 and a.predicate.name.endswith("_0") and self._is_base(body[a.objects[0].name])
-               and body[a.objects[1].name] not in (self.gripper, held) for a in step.add_effects):
-            return "drive", self._base_leave_targets(state)  # the base leaves a surface
         return "move", self._leave_targets(state)
 
     def _is_base(self, name: str) -> bool:
@@ -145,10 +147,12 @@ class TargetSampler:
                        for rel in self._sample_relative(self.gripper, obj, r, n)] for r in regions]
         return self._nearest_turn_first(_interleave(per_region), g)
 
-    def _base_seed(self, state: WorldState, gripper_pose: Pose) -> np.ndarray:
+    def _base_seed(self, state: WorldState, gripper_pose: Pose, step=None) -> np.ndarray:
         """Joints with the base where the demos stood relative to the body the hand brings or
         reaches (a learned base-body region of the right height: the can 85 cm in front at
-        table height), so whole-body IK starts near a standing pose, not metres away."""
+        table height), so whole-body IK starts near a standing pose, not metres away. If
+        ``step`` adds a relation of the base to that body, its region is the one sampled (a can
+        put on the counter: where the demos stood putting cans there)."""
         q = np.array(state.joints, dtype=float)
         links = self._links(state)
         held = state.held.get(self.gripper)
@@ -166,9 +170,12 @@ class TargetSampler:
             return q
         types = (self.view.objects[self.view.index(base)].type, self.view.objects[self.view.index(body)].type)
         regions = [r for r in self.view.model.regions.get(types, ()) if r.channel < 0]
-        if not regions:
+        named = [self._region_atom(a.predicate.name, base, body) for a in (step.add_effects if step else ())
+                 if [self._body[o.name] for o in a.objects] == [base, body]]
+        named = [r for r in named if r is not None]
+        if not regions and not named:
             return q
-        region = min(regions, key=lambda r: abs(float(r.centroid[2]) - target.position[2]))
+        region = named[0] if named else min(regions, key=lambda r: abs(float(r.centroid[2]) - target.position[2]))
         stand = target @ self._sample_relative(base, body, region, 1)[0].inverse()
         x, y, z, w = stand.quaternion
         names = list(self.backend.joint_names)
