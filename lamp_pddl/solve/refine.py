@@ -304,7 +304,8 @@ class Refiner(TargetSampler):
                 continue
             seg = self._drive(pose)
             if seg is not None and self.accepted(step, seg.states[-1]):
-                items = liftable(bodies, set(keep) - self.view.abstract(seg.states[-1], seg.links[-1]))
+                items = liftable(bodies, set(keep) - self.view.abstract(seg.states[-1], seg.links[-1]),
+                                 state.held.get(self.gripper))
                 if items is not None:
                     self.observed = (step, items)
                     return seg

@@ -18,15 +18,19 @@ from __future__ import annotations
 from dataclasses import replace
 
 
-def liftable(step_bodies: list[str], lost: set) -> tuple[tuple[str, int, int], ...] | None:
+def liftable(step_bodies: list[str], lost: set, held: str | None = None) -> tuple[tuple[str, int, int], ...] | None:
     """``(predicate, position, parameter index)`` per lost atom, or None if one cannot be lifted.
 
     ``lost`` holds abstraction atoms ``(predicate, (body, body))``; an atom lifts when exactly one
     of its two bodies is a step object (by index into ``step_bodies``) and its relation is a
-    region relation ``t1_t2_k`` (k >= 1) whose pair has a none relation ``t1_t2_0``.
+    region relation ``t1_t2_k`` (k >= 1) whose pair has a none relation ``t1_t2_0``. A relation
+    of the ``held`` body never lifts: it left because it rode along, not as a side effect on
+    objects the action does not name.
     """
     out = []
     for pred, args in sorted(lost):
+        if held is not None and held in args:
+            return None
         inside = [b in step_bodies for b in args]
         stem, _, k = pred.rpartition("_")
         if len(args) != 2 or sum(inside) != 1 or pred.startswith(("free_", "holding_")) or not k.isdigit() \

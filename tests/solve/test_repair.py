@@ -47,6 +47,8 @@ def test_liftable_needs_one_step_object_and_a_region_relation():
     assert liftable(bodies, {("free_base_can_1", ("base",))}) is None
     assert liftable(bodies, {("holding_gripper_can", ("gripper", "can1"))}) is None
     assert liftable(bodies, set()) is None
+    # the held can rode along: not a side effect on objects the drive does not name
+    assert liftable(["base", "table2"], {("table_can_1", ("table2", "can1"))}, held="can1") is None
 
 
 @pytest.fixture(scope="module")
