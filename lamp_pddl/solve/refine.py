@@ -36,11 +36,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lamp_pddl.backend import IKConfig, MotionConfig
+from lamp_pddl.backend import IKConfig
 from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.motions import Motions, Segment
 from lamp_pddl.solve.repair import liftable, reset_atoms
 from lamp_pddl.solve.targets import TargetSampler
 
@@ -69,12 +70,6 @@ class RefineConfig:
 
 
 @dataclass
-class Segment:
-    states: list[WorldState]
-    links: list[dict[str, Pose]]
-
-
-@dataclass
 class RefineStats:
     samples: int = 0
     backtracks: int = 0
@@ -84,7 +79,7 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler):
+class Refiner(TargetSampler, Motions):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig()):
         self.backend = backend
         self.view = view
@@ -271,24 +266,6 @@ class Refiner(TargetSampler):
             return False
         return (add | checked(keep)) <= atoms and not (dele & atoms)
 
-    def _release_adds(self, step, state: WorldState) -> set:
-        """The named add effects of ``step`` if it releases what the gripper holds in ``state``."""
-        held = state.held.get(self.gripper)
-        if held is None:
-            return set()
-        body = self._body
-        for atom in step.delete_effects:  # a learned release: "holding" goes
-            if atom.predicate.name.startswith("holding_") and [body[o.name] for o in atom.objects] == [self.gripper,
-                                                                                                     held]:
-                return self._named(step.add_effects)
-        for atom in step.add_effects:  # or the hand's relation to the object changes to "holds nothing"
-            args = [body[o.name] for o in atom.objects]
-            if args == [self.gripper, held]:
-                region = self._region_atom(atom.predicate.name, *args)
-                if region is not None and region.channel == 0:
-                    return self._named(step.add_effects)
-        return set()
-
     def _drive_losing(self, step, state: WorldState, targets: list[Pose], keep: set) -> Segment | None:
         """A drive realising the step's own effects (the paper's acceptance) but losing some of
         ``keep``: taken only when every lost atom lifts to a reset of the action
@@ -352,30 +329,6 @@ class Refiner(TargetSampler):
         self.stats.fail("no grasp pose reached")
         return None
 
-    def _snapshot(self) -> Segment:
-        s = self.backend.get_state()
-        return Segment([s], [self._links(s)])
-
-    def _move(self, gripper_pose: Pose) -> Segment | None:
-        """The gripper to ``gripper_pose`` with the arm only (a mobile base stays where it is)."""
-        b = self.backend
-        q0 = np.array(b.get_state().joints)
-        seed = int(self.rng.integers(0, 2**31 - 1))
-        arm = tuple(b.arm_joints)
-        try:
-            q = b.inverse_kinematics(self.gripper, gripper_pose, q_seed=q0,
-                                     config=IKConfig(seed=seed, restarts=self.cfg.ik_restarts, active_joints=arm))
-        except BackendError as exc:
-            self.stats.fail(type(exc).__name__)
-            return None
-        return self._follow(q, arm, seed)
-
-    def _base_joints(self) -> tuple[str, ...]:
-        """The planar base's (x, y, yaw) joints; empty for a fixed or free-flying robot."""
-        b = self.backend
-        base = tuple(n for n in b.joint_names if n not in b.arm_joints)
-        return base if len(base) == 3 else ()
-
     def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set,
                          then: set = frozenset()) -> Segment | None:
         """An arm move the arm cannot reach from where the base stands: whole-body IK chooses a
@@ -414,42 +367,3 @@ class Refiner(TargetSampler):
                 return Segment(drive.states + arm.states, drive.links + arm.links)
             b.set_state(state)
         return None
-
-    def _drive(self, base_pose: Pose) -> Segment | None:
-        """The mobile base to ``base_pose`` (x, y, yaw), the arm keeping its configuration."""
-        if not self._base_joints():
-            self.stats.fail("robot has no planar base")
-            return None
-        yaw = float(np.arctan2(2 * (base_pose.quaternion[3] * base_pose.quaternion[2]),
-                               1 - 2 * base_pose.quaternion[2] ** 2))
-        return self._drive_joints(np.array([base_pose.position[0], base_pose.position[1], yaw]))
-
-    def _drive_joints(self, values: np.ndarray) -> Segment | None:
-        """The base joints to ``values`` (x, y, yaw), the arm keeping its configuration."""
-        b = self.backend
-        names = list(b.joint_names)
-        base = self._base_joints()
-        q = np.array(b.get_state().joints, dtype=float)
-        lo, hi = b.joint_limits
-        for name, value in zip(base, values):
-            i = names.index(name)
-            if not lo[i] <= value <= hi[i]:
-                self.stats.fail("base pose outside the joint limits")
-                return None
-            q[i] = value
-        if b.config_collides(q):
-            self.stats.fail("base pose in collision")
-            return None
-        return self._follow(q, base, int(self.rng.integers(0, 2**31 - 1)))
-
-    def _follow(self, q: np.ndarray, active: tuple[str, ...], seed: int) -> Segment | None:
-        b = self.backend
-        try:
-            path = b.plan_motion(q, config=MotionConfig(seed=seed, timeout=self.cfg.motion_timeout,
-                                                        attempts=self.cfg.motion_attempts, active_joints=active))
-        except BackendError as exc:
-            self.stats.fail(type(exc).__name__)
-            return None
-        states = b.path_states(path)[1:] or [b.get_state()]
-        b.move_to(path[-1])
-        return Segment(states, [self._links(s) for s in states])

@@ -288,6 +288,24 @@ class TargetSampler:
         order = sorted(range(len(rels)), key=lambda i: (-scores[i][0], -scores[i][1], i))
         return [rels[i] for i in order]
 
+    def _release_adds(self, step, state: WorldState) -> set:
+        """The named add effects of ``step`` if it releases what the gripper holds in ``state``."""
+        held = state.held.get(self.gripper)
+        if held is None:
+            return set()
+        body = self._body
+        for atom in step.delete_effects:  # a learned release: "holding" goes
+            if atom.predicate.name.startswith("holding_") and [body[o.name] for o in atom.objects] == [self.gripper,
+                                                                                                     held]:
+                return self._named(step.add_effects)
+        for atom in step.add_effects:  # or the hand's relation to the object changes to "holds nothing"
+            args = [body[o.name] for o in atom.objects]
+            if args == [self.gripper, held]:
+                region = self._region_atom(atom.predicate.name, *args)
+                if region is not None and region.channel == 0:
+                    return self._named(step.add_effects)
+        return set()
+
     def _base_leave_targets(self, state: WorldState) -> list[Pose]:
         """Base poses 0.4-1.2 m from where it stands, backing away from what it faces (the demos
         drive off to anywhere; what must hold there is checked on each candidate)."""
