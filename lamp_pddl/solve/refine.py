@@ -176,7 +176,9 @@ class Refiner(TargetSampler, Motions):
     def accepted(self, step, state: WorldState, keep: set = frozenset()) -> bool:
         """The step's add effects hold, none of its deletes, and ``keep`` (atoms later steps
         rely on, true before the step) still holds."""
-        atoms = self.view.abstract(state, self._links(state))
+        return self._holds(step, self.view.abstract(state, self._links(state)), keep)
+
+    def _holds(self, step, atoms, keep: set = frozenset()) -> bool:
         return (self._named(step.add_effects) | set(keep)) <= atoms and not (self._named(step.delete_effects) & atoms)
 
     # ------------------------------------------------------------------ one try
@@ -280,9 +282,9 @@ class Refiner(TargetSampler, Motions):
             if not self._predicted(step, state, pose, "drive"):
                 continue
             seg = self._drive(pose)
-            if seg is not None and self.accepted(step, seg.states[-1]):
-                items = liftable(bodies, set(keep) - self.view.abstract(seg.states[-1], seg.links[-1]),
-                                 state.held.get(self.gripper))
+            atoms = self.view.abstract(seg.states[-1], seg.links[-1]) if seg is not None else None
+            if atoms is not None and self._holds(step, atoms):
+                items = liftable(bodies, set(keep) - atoms, state.held.get(self.gripper))
                 if items is not None:
                     self.observed = (step, items)
                     return seg

@@ -59,6 +59,10 @@ class SolveResult:
     dropped_goals: tuple[str, ...] = ()
     repairs: dict[str, frozenset] = field(default_factory=dict)
     """Operator name -> the resets refinement showed it has (:mod:`lamp_pddl.solve.repair`)."""
+
+    @property
+    def n_repairs(self) -> int:
+        return sum(map(len, self.repairs.values()))
     """Goal relations no learned action can add (and not true initially): left to the geometric check."""
 
     def to_json(self) -> dict[str, Any]:
@@ -130,7 +134,7 @@ class Solver:
         while True:
             planning_domain = with_resets(relax(domain, set(dropped)) if dropped else domain, result.repairs)
             found_any = False
-            repairs_before = sum(map(len, result.repairs.values()))
+            repairs_before = result.n_repairs
             t = time.monotonic()
             try:
                 for plan in self.planner.plans(planning_domain, _rebind(problem, planning_domain), cfg.k,
@@ -151,7 +155,7 @@ class Solver:
                         return self._finish(result, done[0], done[1], backend, task, dropped, t0)
                     if time.monotonic() > deadline and result.plans_tried < cfg.k:
                         return self._end(result, "timeout", dropped, t0, refiner)
-                    if sum(map(len, result.repairs.values())) > repairs_before:
+                    if result.n_repairs > repairs_before:
                         break  # the rest of these plans may rely on what the repair took away
                     t = time.monotonic()
                 times["task_planning"] += time.monotonic() - t
@@ -159,7 +163,7 @@ class Solver:
                 times["task_planning"] += time.monotonic() - t
                 result.detail = str(exc)
                 return self._end(result, "timeout", dropped, t0, refiner)
-            if found_any and sum(map(len, result.repairs.values())) > repairs_before:
+            if found_any and result.n_repairs > repairs_before:
                 continue  # plan again with the repaired actions, at the same relaxation
             if found_any:
                 return self._end(result, "refinement_failed", dropped, t0, refiner)

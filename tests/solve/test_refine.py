@@ -68,41 +68,14 @@ def test_a_grasp_from_afar_first_moves_the_gripper_to_a_learned_holding_pose(set
     refiner.backend.set_state(task.initial)
 
 
-CAFE_EXPERT = {
-    "domain.pddl": """(define (domain cafe_place)
- (:requirements :strips :typing)
- (:types base gripper table can)
- (:predicates (base_can_0 ?b - base ?c - can) (base_can_1 ?b - base ?c - can)
-  (table_can_0 ?t - table ?c - can) (table_can_1 ?t - table ?c - can))
- ; put the carried can on a table, the can ending in reach in front of the base
- (:action place
-  :parameters (?b - base ?c - can ?t - table)
-  :precondition (and (table_can_0 ?t ?c))
-  :effect (and (table_can_1 ?t ?c) (base_can_1 ?b ?c) (not (table_can_0 ?t ?c)) (not (base_can_0 ?b ?c)))))
-""",
-    "expert.yaml": """schema: lamp_pddl.expert/1
-domain: cafe
-relations:
-  base_can_1:
-    meaning: the can in front of the base at table height
-    position: {low: [0.55, -0.25, 0.70], high: [0.95, 0.25, 0.76]}
-  table_can_1:
-    meaning: the can upright on the table top, away from its edges
-    position: {low: [-0.3, -0.3, 0.414], high: [0.3, 0.3, 0.418]}
-""",
-}
-
-
 def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path, object_in_hand):
     # a learned placement need not say where the base must stand (no demo-supported region of
     # the base at every surface); the refiner then drives the base to where whole-body IK puts
     # it, with the arm as it is, and moves the arm from there
     from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp
-    from lamp_pddl.expert import load_expert
+    from hand_models import CAFE_EXPERT, load_hand_model
 
-    for name, text in CAFE_EXPERT.items():
-        (tmp_path / name).write_text(text)
-    model = load_expert(tmp_path)
+    model = load_hand_model(tmp_path, CAFE_EXPERT)
     cafe = get_domain("cafe")
     task = cafe.training_task(np.random.default_rng(0))
     b = create_backend()

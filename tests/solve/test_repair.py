@@ -3,7 +3,6 @@ import numpy as np
 import pytest
 
 from lamp_pddl.domains import get_domain
-from lamp_pddl.expert import load_expert
 from lamp_pddl.pddl.structs import Problem
 from lamp_pddl.registry import create_backend
 from lamp_pddl.solve.abstraction import TaskView
@@ -12,30 +11,7 @@ from lamp_pddl.solve.refine import Refiner
 from lamp_pddl.solve.repair import describe, liftable, resets_for, with_resets
 from lamp_pddl.solve.solver import relax
 
-REACH_EXPERT = {
-    "domain.pddl": """(define (domain cafe_reach)
- (:requirements :strips :typing)
- (:types base gripper table can)
- (:predicates (base_can_0 ?b - base ?c - can) (base_can_1 ?b - base ?c - can) (free_base_can_1 ?b - base))
- ; drive the base until the can is in reach in front of it
- (:action drive
-  :parameters (?b - base ?c - can)
-  :precondition (and (base_can_0 ?b ?c))
-  :effect (and (base_can_1 ?b ?c) (not (base_can_0 ?b ?c))))
- ; needs both cans in reach at once
- (:action compare
-  :parameters (?b - base ?c - can ?d - can)
-  :precondition (and (base_can_1 ?b ?c) (base_can_1 ?b ?d) (not (= ?c ?d)))
-  :effect (and (not (free_base_can_1 ?b)))))
-""",
-    "expert.yaml": """schema: lamp_pddl.expert/1
-domain: cafe
-relations:
-  base_can_1:
-    meaning: the can in front of the base at table height
-    position: {low: [0.55, -0.25, 0.70], high: [0.95, 0.25, 0.76]}
-""",
-}
+from hand_models import REACH_EXPERT, load_hand_model  # noqa: E402
 
 
 def test_liftable_needs_one_step_object_and_a_region_relation():
@@ -54,9 +30,7 @@ def test_liftable_needs_one_step_object_and_a_region_relation():
 @pytest.fixture(scope="module")
 def reach(tmp_path_factory):
     folder = tmp_path_factory.mktemp("reach")
-    for name, text in REACH_EXPERT.items():
-        (folder / name).write_text(text)
-    model = load_expert(folder)
+    model = load_hand_model(folder, REACH_EXPERT)
     task = get_domain("cafe").test_task(2, 2, 0)  # can1 and can2 on tables across the aisle
     b = create_backend()
     b.load(task.scene)
