@@ -64,6 +64,10 @@ class InventedAction:
     """Number of demonstrated transitions in the cluster."""
     changed: tuple[str, ...]
     """Variables of the objects the action changes."""
+    resets: tuple[tuple[str, str, str, int, tuple[tuple[str, str], ...]], ...] = ()
+    """Universal side effects ``(predicate, none predicate, variable, position, unless)`` with
+    ``unless`` of ``(holding predicate, variable)``, as :class:`~lamp_pddl.pddl.structs.Reset`:
+    written by hand in an expert model; the learner invents none."""
 
 
 @dataclass(frozen=True)

@@ -69,7 +69,7 @@ class LearnedModel:
 
     # ------------------------------------------------------------------ PDDL
     def to_domain(self):
-        from lamp_pddl.pddl.structs import Domain, LiftedAtom, LiftedOperator, Predicate, Type, Variable
+        from lamp_pddl.pddl.structs import Domain, LiftedAtom, LiftedOperator, Predicate, Reset, Type, Variable
 
         types = {t: Type(t) for t in self.types}
         preds = {n: Predicate(n, tuple(types[t] for t in ts)) for n, ts in self.predicate_signatures()}
@@ -80,8 +80,10 @@ class LearnedModel:
             def atoms(xs):
                 return frozenset(LiftedAtom(preds[p], tuple(var[v] for v in args)) for p, args in xs)
 
+            resets = tuple(Reset(preds[p], preds[none], var[v], pos, tuple((preds[h], var[g]) for h, g in unless))
+                           for p, none, v, pos, unless in a.resets)
             ops.append(LiftedOperator(a.name, tuple(var[v] for v, _ in a.parameters), atoms(a.preconditions),
-                                      atoms(a.add_effects), atoms(a.delete_effects)))
+                                      atoms(a.add_effects), atoms(a.delete_effects), resets=resets))
         return Domain(self.domain_name, tuple(types.values()), tuple(preds.values()), tuple(ops))
 
     # ------------------------------------------------------------------ files
@@ -96,7 +98,9 @@ class LearnedModel:
                  "preconditions": [_atom_json(x) for x in a.preconditions],
                  "add_effects": [_atom_json(x) for x in a.add_effects],
                  "delete_effects": [_atom_json(x) for x in a.delete_effects],
-                 "support": a.support, "changed": list(a.changed)} for a in self.actions]
+                 "support": a.support, "changed": list(a.changed),
+                 **({"resets": [[p, n, v, pos, [list(u) for u in un]] for p, n, v, pos, un in a.resets]}
+                    if a.resets else {})} for a in self.actions]
         return {"schema": MODEL_SCHEMA, "domain": self.domain_name, "types": list(self.types),
                 "type_order": list(self.type_order), "relations": rels,
                 "free_pairs": [list(p) for p in self.free_pairs],
@@ -165,7 +169,8 @@ def load_model(directory: str | Path) -> LearnedModel:
             x["name"], tuple((p[0], p[1]) for p in x["parameters"]),
             tuple((p, tuple(args)) for p, args in x["preconditions"]),
             tuple((p, tuple(args)) for p, args in x["add_effects"]),
-            tuple((p, tuple(args)) for p, args in x["delete_effects"]), int(x["support"]), tuple(x["changed"]))
+            tuple((p, tuple(args)) for p, args in x["delete_effects"]), int(x["support"]), tuple(x["changed"]),
+            tuple((p, n, v, int(pos), tuple((h, g) for h, g in un)) for p, n, v, pos, un in x.get("resets", [])))
             for x in d["actions"])
         return LearnedModel(d["domain"], tuple(d["types"]), tuple(d["type_order"]),
                             {t: tuple(rs) for t, rs in regions.items()}, actions,

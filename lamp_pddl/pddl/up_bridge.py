@@ -35,7 +35,7 @@ from unified_planning.plans import ActionInstance, SequentialPlan
 
 from lamp_pddl.files import write_atomic
 from lamp_pddl.pddl.structs import (Domain, GroundAtom, GroundOperator, LiftedAtom, LiftedOperator, Object,
-                                    Predicate, Problem, Type, Variable, _sorted_atoms)
+                                    Predicate, Problem, Reset, Type, Variable, _sorted_atoms)
 
 __all__ = ["from_up", "plan_from_up", "plan_to_up", "read_pddl", "to_up", "write_domain_pddl",
            "write_problem_pddl"]
@@ -138,11 +138,67 @@ def to_up(domain: Domain, problem: Problem | None = None) -> upm.Problem:
 
 def _unsupported(where: str, what: str) -> ValueError:
     return ValueError(f"{where}: {what} is not supported (lamp_pddl reads typed STRIPS with negative "
-                      "preconditions and (not (= ?a ?b)) only)")
+                      "preconditions, (not (= ?a ?b)) and resets (forall + when) only)")
 
 
 def _conjuncts(node) -> list:
     return [c for arg in node.args for c in _conjuncts(arg)] if node.is_and() else [node]
+
+
+def _cell(arg, var):
+    """``var`` for the universal variable, a parameter's name, or None for anything else."""
+    if arg.is_variable_exp():
+        return var if arg.variable() == var else None
+    return arg.parameter().name if arg.is_parameter_exp() else None
+
+
+def _read_resets(effects: list, params: tuple[Variable, ...], predicates: dict, where: str) -> tuple[Reset, ...]:
+    """The :class:`Reset` effects among an action's universal effects, in exactly the form
+    :meth:`Reset.pddl` prints: ``(forall (?o - t) (when (and (p ?x ?o) (not (= ?o ?y))...
+    (not (h ?g ?o))...) (and (not (p ?x ?o)) (p_0 ?x ?o))))`` with an inequality for every
+    parameter of type t. Anything else universal is refused, naming the action."""
+    groups: dict[tuple, list] = {}
+    for eff in effects:
+        groups.setdefault((tuple(eff.forall), eff.condition), []).append(eff)
+    form = "(forall (?o - t) (when (and (p ?x ?o) (not (= ?o ?y)) ...) (and (not (p ?x ?o)) (p_0 ?x ?o))))"
+    out = []
+    for (variables, cond), effs in groups.items():
+        first = effs[0]
+        if len(variables) != 1 or len(effs) != 2 or any(not e.is_assignment() for e in effs):
+            raise _unsupported(where, f"the universal effect {first} (only resets of the form {form})")
+        var = variables[0]
+        gone = next((e for e in effs if e.value.is_false()), None)
+        new = next((e for e in effs if e.value.is_true()), None)
+        parts = _conjuncts(cond)
+        ok = gone is not None and new is not None and bool(parts) and parts[0] == gone.fluent \
+            and new.fluent.fluent() != gone.fluent.fluent()
+        cells = [_cell(a, var) for a in gone.fluent.args] if ok else []
+        ok = ok and len(cells) == 2 and cells.count(var) == 1 and None not in cells \
+            and cells == [_cell(a, var) for a in new.fluent.args]
+        by_name = {v.name: v for v in params}
+        if ok:
+            pos = 1 - cells.index(var)
+            same = {v.name for v in params if v.type.name == var.type.name}
+            unequal, unless = set(), []
+            for c in parts[1:]:
+                inner = c.arg(0) if c.is_not() else None
+                if inner is not None and inner.is_equals() and sorted(_cell(a, var) is var for a in inner.args) \
+                        == [False, True] and None not in [_cell(a, var) for a in inner.args]:
+                    unequal.add(next(_cell(a, var) for a in inner.args if _cell(a, var) is not var))
+                elif inner is not None and inner.is_fluent_exp() and inner.arg(0).is_parameter_exp() \
+                        and inner.arg(1).is_variable_exp() and inner.arg(1).variable() == var:
+                    unless.append((predicates[inner.fluent().name], by_name[inner.arg(0).parameter().name]))
+                else:
+                    ok = False
+            ok = ok and unequal == same
+        if not ok:
+            raise _unsupported(where, f"the universal effect {first} (only resets of the form {form})")
+        try:
+            out.append(Reset(predicates[gone.fluent.fluent().name], predicates[new.fluent.fluent().name],
+                             by_name[cells[pos]], pos, tuple(unless)))
+        except ValueError as exc:
+            raise _unsupported(where, f"the reset {first} ({exc})") from None
+    return tuple(out)
 
 
 def from_up(up_problem: upm.Problem, domain_name: str | None = None, problem_name: str | None = None,
@@ -211,8 +267,10 @@ def from_up(up_problem: upm.Problem, domain_name: str | None = None, problem_nam
             elif not cond.is_true():
                 pre.add(atom(cond))
         adds, dels = set(), set()
-        for eff in action.effects:
-            if eff.is_conditional() or eff.is_forall() or not eff.is_assignment():
+        universal = [e for e in action.effects if e.is_forall()]
+        resets = _read_resets(universal, params, predicates, where)
+        for eff in (e for e in action.effects if not e.is_forall()):
+            if eff.is_conditional() or not eff.is_assignment():
                 raise _unsupported(where, f"the effect {eff} (conditional, forall or numeric)")
             if not (eff.value.is_true() or eff.value.is_false()):
                 raise _unsupported(where, f"the effect {eff} (non-constant value)")
@@ -221,7 +279,8 @@ def from_up(up_problem: upm.Problem, domain_name: str | None = None, problem_nam
         if pairs and pairs != same_type:
             raise _unsupported(where, "(not (= ..)) on some but not all pairs of same-type parameters")
         operators.append(LiftedOperator(action.name, params, frozenset(pre), frozenset(adds), frozenset(dels),
-                                        frozenset(neg), distinct_parameters=bool(pairs) or not same_type))
+                                        frozenset(neg), distinct_parameters=bool(pairs) or not same_type,
+                                        resets=resets))
     domain = Domain(domain_name or up_problem.name, tuple(types.values()), tuple(predicates.values()),
                     tuple(operators), tuple(constants))
 

@@ -179,3 +179,27 @@ def test_fast_downward_plans_with_resets(tmp_path):
     assert [s.pddl() for s in plan] == ["(drive b1 c2)"]
     text = write_domain_pddl(domain, tmp_path / "domain.pddl").read_text()
     assert "forall" in text and ":conditional-effects" in text
+
+
+def test_hand_written_resets_read_back_and_other_universal_effects_are_refused(tmp_path):
+    # a hand-written domain may state a reset in the form Reset.pddl prints (an expert drive
+    # takes every other can out of reach); a reader that dropped it would plan the shortcut
+    from lamp_pddl.pddl import Reset
+
+    base = Type("base")
+    near, far = Predicate("base_can_1", (base, CAN)), Predicate("base_can_0", (base, CAN))
+    b = Variable("b", base)
+    drive = LiftedOperator("drive", (b, C, G), {far(b, C)}, {near(b, C)}, {far(b, C)},
+                           resets=(Reset(near, far, b, 0, ((HOLDING, G),)),))
+    domain = Domain("reach", (base, CAN, GRIPPER), (near, far, HOLDING), (drive,))
+    path = write_domain_pddl(domain, tmp_path / "domain.pddl")
+    assert read_pddl(path)[0] == domain
+    text = path.read_text()
+    assert "(not (= ?reset_other ?c))" in text and "(base_can_0 ?b ?reset_other)))" in text
+    bad = {"no inequality": text.replace("(not (= ?reset_other ?c))", ""),
+           "not a reset": text.replace("(base_can_0 ?b ?reset_other)))", "(base_can_1 ?b ?reset_other)))"),
+           "another condition": text.replace("(not (holding ?g ?reset_other))", "(holding ?g ?c)")}
+    for why, edited in bad.items():
+        (tmp_path / "bad.pddl").write_text(edited)
+        with pytest.raises(ValueError, match="action drive: the universal effect .*only resets of the form"):
+            read_pddl(tmp_path / "bad.pddl")
