@@ -95,9 +95,17 @@ class Refiner(TargetSampler, Motions):
         """PDDL object name -> body name (plan steps name PDDL objects, abstractions bodies)."""
 
     # ------------------------------------------------------------------ search
-    def refine(self, plan: list, start: WorldState, deadline: float | None = None) -> list[Segment] | None:
-        """Segments (one per step) realising ``plan`` from ``start``, or None (also at ``deadline``)."""
+    def refine(self, plan: list, start: WorldState, deadline: float | None = None,
+               stall: float | None = None) -> list[Segment] | None:
+        """Segments (one per step) realising ``plan`` from ``start``, or None: at ``deadline``, or
+        when ``stall`` seconds pass without the refinement reaching a step it had not reached.
+
+        Why a stall limit rather than a time share per plan: a long plan that keeps advancing
+        (a 16-can Cafe plan has 130 steps) would be cut off mid-way by a fixed share and its
+        successor would resample the same prefix; a plan stuck on one step is dropped as soon."""
         self._deadline = deadline if deadline is not None else self.cfg.deadline
+        self._stall, self._progress_at = stall, time.monotonic()
+        furthest = 0
         self.divergence = None
         self.observed = None
         n = len(plan)
@@ -139,11 +147,14 @@ class Refiner(TargetSampler, Motions):
             segments.append(seg)
             states.append(seg.states[-1])
             i += 1
+            if i > furthest:
+                furthest, self._progress_at = i, time.monotonic()
         return segments
 
     def _out_of_time(self) -> bool:
-        deadline = getattr(self, "_deadline", self.cfg.deadline)
-        return deadline is not None and time.monotonic() > deadline
+        deadline, now = getattr(self, "_deadline", self.cfg.deadline), time.monotonic()
+        stall = getattr(self, "_stall", None)
+        return (deadline is not None and now > deadline) or (stall is not None and now - self._progress_at > stall)
 
     def _links(self, state: WorldState) -> dict[str, Pose]:
         return self.backend.forward_kinematics(np.array(state.joints))

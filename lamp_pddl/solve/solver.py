@@ -25,6 +25,7 @@ from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.refine import RefineConfig, Refiner
+from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.repair import describe, resets_for, with_resets
 
 
@@ -37,7 +38,8 @@ class SolveConfig:
     max_replans: int = 24
     replan_k: int = 3
     min_plan_share: float = 0.25
-    """Least fraction of the remaining time a plan gets for its refinement."""
+    """Least fraction of the remaining time a plan's refinement may go without reaching a new
+    step before the next plan is tried (its stall limit; a plan that keeps advancing goes on)."""
     refine: RefineConfig = field(default_factory=RefineConfig)
 
 
@@ -137,17 +139,24 @@ class Solver:
             repairs_before = result.n_repairs
             t = time.monotonic()
             try:
-                for plan in self.planner.plans(planning_domain, _rebind(problem, planning_domain), cfg.k,
-                                               max(1.0, deadline - time.monotonic())):
+                bound = _rebind(problem, planning_domain)
+                tried: list[list] = []
+                for plan in self.planner.plans(planning_domain, bound, cfg.k, max(1.0, deadline - time.monotonic())):
+                    plan = reduce_plan(plan, bound.init, bound.goal)
                     times["task_planning"] += time.monotonic() - t
                     found_any = True
+                    if plan in tried:  # another plan with the same needed steps
+                        t = time.monotonic()
+                        continue
+                    tried.append(plan)
                     result.plans_tried += 1
                     t = time.monotonic()
-                    # an equal share of the remaining time for this plan and each one still to come,
-                    # but never less than min_plan_share of it: further plans mostly repeat the
-                    # first one's prefix, and a plan cut off mid-refinement wastes what it sampled
+                    # a plan is dropped when it stalls for an equal share of the remaining time for
+                    # it and each one still to come, but never less than min_plan_share of it:
+                    # further plans mostly repeat the first one's prefix, and a plan cut off while
+                    # it still advances wastes what it sampled
                     share = (deadline - t) * max(1.0 / max(1, cfg.k - result.plans_tried + 1), cfg.min_plan_share)
-                    ctx = _Context(view, planning_domain, problem, refiner, min(deadline, t + share), backend)
+                    ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share)
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
                     times["refinement"] += time.monotonic() - t
                     result.samples = refiner.stats.samples
@@ -175,7 +184,7 @@ class Solver:
     def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
         """Refine ``plan`` from ``start``; where the refined world leaves the model's prediction,
         replan from the abstraction of what is really there (up to ``max_replans`` times)."""
-        segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline)
+        segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
         if segments is not None:
             return prefix_plan + list(plan), prefix_segments + segments
         div = ctx.refiner.divergence
@@ -195,8 +204,10 @@ class Solver:
         try:
             while True:
                 domain = ctx.domain
-                for plan2 in self.planner.plans(domain, _rebind_init(ctx.problem, domain, now.init),
-                                                self.config.replan_k, max(1.0, ctx.deadline - time.monotonic())):
+                here = _rebind_init(ctx.problem, domain, now.init)
+                for plan2 in self.planner.plans(domain, here, self.config.replan_k,
+                                                max(1.0, ctx.deadline - time.monotonic())):
+                    plan2 = reduce_plan(plan2, here.init, here.goal)
                     got = self._refine(ctx, plan2, state, done_plan, prefix_segments + done_segments, depth + 1,
                                        result)
                     if got is not None:
@@ -248,6 +259,8 @@ class _Context:
     refiner: Refiner
     deadline: float
     backend: Any
+    stall: float | None = None
+    """Seconds a refinement may go without reaching a new step (see :meth:`Refiner.refine`)."""
 
 
 def _rebind_init(problem, domain, init):
