@@ -2,7 +2,9 @@
 
 An expert model directory holds::
 
-    domain.pddl   a hand-written typed PDDL domain over lamp_pddl's relation vocabulary
+    domain.pddl   a hand-written typed PDDL domain over lamp_pddl's relation vocabulary (STRIPS,
+                  plus resets: "a drive takes every other can out of reach" as forall/when,
+                  in the form :class:`~lamp_pddl.pddl.structs.Reset` prints)
     expert.yaml   schema lamp_pddl.expert/1: the domain whose bodies it describes, and for every
                   region relation a hand-coded classifier and sampler (a box of relative positions,
                   an orientation and a tolerance, the grasp channel)
@@ -22,7 +24,7 @@ that orientation (free turns about a symmetry axis are drawn by the refiner, as 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -49,6 +51,10 @@ class BoxRegion:
     meaning: str = ""
     support: float = 1.0
     threshold: float = 0.0
+    any_turn: bool = False
+    """Any turn about the primary's vertical is as good (a goal marker in reach of the base,
+    whichever way the marker faces): only the secondary's z axis is compared, and samples draw
+    the turn uniformly, so a base stands all around a target, not on one side of it."""
 
     @property
     def centroid(self) -> np.ndarray:
@@ -64,11 +70,21 @@ class BoxRegion:
         pos = feats[:, :3]
         half = (self.high - self.low) / 2
         margin = np.min(half - np.abs(pos - (self.low + self.high) / 2), axis=1)
-        return np.minimum(margin, self.tolerance - _angle(feats[:, 3:], self.rotation))
+        rot, target = feats[:, 3:], self.rotation
+        if self.any_turn and len(target) == 6:  # compare z axes (x column cross y column)
+            rot, target = np.cross(rot[:, :3], rot[:, 3:]), np.cross(target[:3], target[3:])
+        return np.minimum(margin, self.tolerance - _angle(rot, target))
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
         pos = rng.uniform(self.low, self.high, size=(n, 3))
-        return np.concatenate([pos, np.broadcast_to(self.rotation, (n, len(self.rotation)))], axis=1)
+        rot = np.broadcast_to(self.rotation, (n, len(self.rotation))).copy()
+        if self.any_turn and len(self.rotation) == 6:
+            t = rng.uniform(-np.pi, np.pi, n)
+            c, s = np.cos(t), np.sin(t)
+            for k in (0, 3):  # turn both frame columns about the primary's z
+                x, y = rot[:, k].copy(), rot[:, k + 1].copy()
+                rot[:, k], rot[:, k + 1] = c * x - s * y, s * x + c * y
+        return np.concatenate([pos, rot], axis=1)
 
 
 def _angle(rot: np.ndarray, target: np.ndarray) -> np.ndarray:
@@ -192,11 +208,15 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
             high = np.asarray(r["position"]["high"], float)
             quat = np.asarray(r.get("orientation", [0.0, 0.0, 0.0, 1.0]), float)
             tol = float(r.get("tolerance", 0.1))
+            turn = r.get("turn", "fixed")
+            if turn not in ("fixed", "any"):
+                raise ValueError(f"turn must be fixed or any, not {turn!r}")
             channel = _CHANNELS[r.get("grasp")]
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError(where, f"malformed region ({type(exc).__name__}: {exc})",
                              "give position: {low: [x, y, z], high: [x, y, z]}, orientation: [x, y, z, w], "
-                             "tolerance: rad, grasp: none|holding|other (gripper relations only)", str(path)) from None
+                             "tolerance: rad, turn: fixed|any, grasp: none|holding|other (gripper relations only)",
+                             str(path)) from None
         if low.shape != (3,) or high.shape != (3,) or quat.shape != (4,) or np.any(high < low) \
                 or not np.all(np.isfinite(np.concatenate([low, high, quat]))) or np.linalg.norm(quat) < 1e-9:
             raise InputError(where, "position low/high must be 3 finite numbers with low <= high, orientation a "
@@ -204,8 +224,10 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
         rot = rotation_feature(objects[types[1]], quat / np.linalg.norm(quat))
         rng = np.random.default_rng(k)
         probes = np.concatenate([rng.uniform(low, high, (64, 3)), np.broadcast_to(rot, (64, len(rot)))], axis=1)
-        by_pair.setdefault(types, {})[k] = BoxRegion(types, channel, low, high, rot, tol, probes,
-                                                     str(r.get("meaning", "")))
+        region = BoxRegion(types, channel, low, high, rot, tol, probes, str(r.get("meaning", "")),
+                           any_turn=turn == "any")
+        by_pair.setdefault(types, {})[k] = replace(region, samples=region.sample(64, rng)) if region.any_turn \
+            else region
     out = {}
     for types, ks in sorted(by_pair.items()):
         if sorted(ks) != list(range(1, len(ks) + 1)):
@@ -259,5 +281,7 @@ def _actions(domain) -> tuple:
         changed = sorted({v for _, args in atoms(op.add_effects | op.delete_effects) for v in args})
         out.append(InventedAction(op.name, tuple((v.name, v.type.name) for v in op.parameters),
                                   atoms(op.preconditions), atoms(op.add_effects), atoms(op.delete_effects), 0,
-                                  tuple(changed)))
+                                  tuple(changed),
+                                  tuple((r.predicate.name, r.none.name, r.parameter.name, r.position,
+                                         tuple((h.name, g.name) for h, g in r.unless)) for r in op.resets)))
     return tuple(out)

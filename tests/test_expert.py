@@ -130,3 +130,77 @@ def test_packing_expert_solves_two_cans_through_the_cli(tmp_path):
     assert result["status"] == "solved" and result["plan_length"] == 12
     assert (out / "plan.txt").read_text().splitlines()[0].startswith("(approach gripper1 can")
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
+
+
+CAFE = get_domain("cafe")
+
+
+def test_cafe_expert_abstracts_the_start_tucked_with_every_can_on_its_surface_out_of_reach():
+    model = load_any_model("expert:cafe")
+    drive = model.to_domain().operator_named("drive_to_table_can")
+    # a drive takes every other can, table and counter out of reach: hand-written resets
+    assert sorted(r.predicate.name for r in drive.resets) == ["base_can_1", "base_can_2", "base_counter_1",
+                                                              "base_table_1"]
+    task = CAFE.test_task(3, 2, 0)
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    init = view.abstract(task.initial, b.forward_kinematics(np.array(task.initial.joints)))
+    assert ("base_gripper_1", ("base", "gripper")) in init
+    from lamp_pddl.domains.cafe import _supporting_surface
+
+    for can, pose in task.initial.poses.items():
+        surface = _supporting_surface(task.scene, pose)
+        assert (f"{surface.spec.type}_can_1", (surface.name, can)) in init
+        assert ("base_can_0", ("base", can)) in init
+    # the carry pose holding a can is base_gripper_2, the can out of reach relations
+    q = np.array(task.initial.joints, float)
+    from lamp_pddl.domains.cafe.tiago import CARRY_ARM
+
+    q[3:] = CARRY_ARM["side"]
+    carry = view.abstract(task.initial, b.forward_kinematics(q))
+    assert ("base_gripper_2", ("base", "gripper")) in carry and ("base_gripper_1", ("base", "gripper")) not in carry
+
+
+def test_cafe_expert_solves_two_cans_with_a_mobile_base_and_the_trajectory_validates(tmp_path):
+    task_file = CAFE.test_task(2, 2, 0).save(tmp_path / "task.yaml")
+    out = tmp_path / "out"
+    assert main(["solve", "expert:cafe", str(task_file), "-o", str(out), "--timeout", "180"]) == 0
+    result = json.loads((out / "result.json").read_text())
+    assert result["status"] == "solved"
+    steps = (out / "plan.txt").read_text().splitlines()
+    # per can: drive, approach, grasp, carry, drive, place, release, retreat (a drive is skipped
+    # when the can is already in reach; Fast Downward's satisficing plan may hold a needless drive)
+    assert 12 <= result["plan_length"] == len(steps) <= 18
+    assert sum(s.startswith("(grasp") for s in steps) == 2
+    assert steps[0].startswith("(drive_to_table_can base1 gripper1 can")
+    assert sum(s.startswith("(place_on_table") for s in steps) == 2
+    assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
+
+
+def test_a_region_with_any_turn_samples_all_around_and_ignores_the_turn():
+    model = load_any_model("expert:dinner")
+    reach = model.regions[("base", "loc")][0]
+    assert reach.any_turn and reach.rotation.shape == (6,)  # a marker has no symmetry: two frame columns
+    x = reach.sample(400, np.random.default_rng(1))
+    assert np.all(reach.score(x) >= 0)
+    turns = np.arctan2(x[:, 4], x[:, 3])  # the marker's x axis in the base frame
+    assert np.histogram(turns, bins=4, range=(-np.pi, np.pi))[0].min() > 60
+    tilted = x.copy()
+    tilted[:, 5:6], tilted[:, 3:5] = 0.5, tilted[:, 3:5] * np.sqrt(0.75)  # its y column tips up
+    assert np.all(reach.score(tilted) < 0)
+
+
+def test_dinner_expert_sets_a_bowl_and_a_glass_and_the_trajectory_validates(tmp_path):
+    task_file = get_domain("dinner").test_task(1, 1, 0).save(tmp_path / "task.yaml")
+    out = tmp_path / "out"
+    assert main(["solve", "expert:dinner", str(task_file), "-o", str(out), "--timeout", "180"]) == 0
+    result = json.loads((out / "result.json").read_text())
+    assert result["status"] == "solved"
+    steps = (out / "plan.txt").read_text().splitlines()
+    for i, s in enumerate(steps):  # every placement is let go of right after, at the same goal location
+        if s.startswith("(place_"):
+            kind, obj, goal = s.split()[0][len("(place_"):], s.split()[3], s.split()[4]
+            assert steps[i + 1] == f"(release_{kind} gripper1 {obj} {goal}"
+    assert sum(s.startswith("(place_bowl") for s in steps) == 1 and sum(s.startswith("(place_glass") for s in steps) == 1
+    assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
