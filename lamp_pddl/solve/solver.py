@@ -6,15 +6,15 @@ SESAME): a :class:`~lamp_pddl.solve.planners.PlanGenerator`, a backend (by regis
 it returns a :class:`SolveResult` whose ``status`` is ``solved``, ``unsolvable``, ``timeout`` or
 ``refinement_failed``, with the metrics as data.
 
-**Predicate-abstraction relaxation** (paper App. F): when the learned model admits no plan,
-precondition atoms are dropped predicate by predicate, least supported by the demonstrations
-first (a relation seen in few demos is the least trustworthy constraint), and the relaxed model
-is planned again; refinement rejects what is geometrically infeasible.
+**Predicate-abstraction relaxation** (paper App. F, :mod:`lamp_pddl.solve.relaxation`): when the
+learned model admits no plan, precondition atoms are dropped predicate by predicate, least
+supported by the demonstrations first, and the relaxed model is planned again; refinement
+rejects what is geometrically infeasible.
 """
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -26,6 +26,7 @@ from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 from lamp_pddl.solve.reduce import reduce_plan
+from lamp_pddl.solve.relaxation import relax, relaxation_order
 from lamp_pddl.solve.repair import describe, resets_for, with_resets
 
 
@@ -59,38 +60,23 @@ class SolveResult:
     validation: dict[str, Any] | None = None
     detail: str = ""
     dropped_goals: tuple[str, ...] = ()
+    """Goal relations no learned action can add (and not true initially): left to the geometric check."""
     repairs: dict[str, frozenset] = field(default_factory=dict)
     """Operator name -> the resets refinement showed it has (:mod:`lamp_pddl.solve.repair`)."""
 
     @property
     def n_repairs(self) -> int:
         return sum(map(len, self.repairs.values()))
-    """Goal relations no learned action can add (and not true initially): left to the geometric check."""
 
     def to_json(self) -> dict[str, Any]:
         return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
                 "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
-                "plans_tried": self.plans_tried, "replans": self.replans, "samples": self.samples, "relaxed_predicates": list(self.relaxed),
+                "plans_tried": self.plans_tried, "replans": self.replans, "samples": self.samples,
+                "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
                 "repairs": sorted(describe(op, r) for op, rs in self.repairs.items() for r in rs),
                 "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
                 "detail": self.detail}
-
-
-def relax(domain, drop: set[str]):
-    """``domain`` with every precondition atom of the predicates in ``drop`` removed."""
-    from lamp_pddl.pddl.structs import Domain
-
-    ops = [replace(op, preconditions=frozenset(a for a in op.preconditions if a.predicate.name not in drop))
-           for op in domain.operators]
-    return Domain(domain.name, domain.types, domain.predicates, tuple(ops), domain.constants)
-
-
-def relaxation_order(model, domain) -> list[str]:
-    """Precondition predicates, least supported by the demos first (free relations last)."""
-    support = model.relation_support()
-    used = sorted({a.predicate.name for op in domain.operators for a in op.preconditions})
-    return sorted(used, key=lambda p: (p.startswith("free_"), support.get(p, 1.0), p))
 
 
 def task_problem(model, task, backend, seed: int = 0):
@@ -140,15 +126,12 @@ class Solver:
             t = time.monotonic()
             try:
                 bound = _rebind(problem, planning_domain)
-                tried: list[list] = []
                 for plan in self.planner.plans(planning_domain, bound, cfg.k, max(1.0, deadline - time.monotonic())):
+                    # two plans may need the same steps; refining the same steps again still
+                    # draws fresh samples, so a repeat is tried like any other plan
                     plan = reduce_plan(plan, bound.init, bound.goal)
                     times["task_planning"] += time.monotonic() - t
                     found_any = True
-                    if plan in tried:  # another plan with the same needed steps
-                        t = time.monotonic()
-                        continue
-                    tried.append(plan)
                     result.plans_tried += 1
                     t = time.monotonic()
                     # a plan is dropped when it stalls for an equal share of the remaining time for

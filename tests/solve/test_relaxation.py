@@ -3,7 +3,7 @@ from types import SimpleNamespace
 
 from lamp_pddl.pddl.structs import Domain, LiftedOperator, Object, Predicate, Problem, Type, Variable
 from lamp_pddl.solve.planners import OneshotPlanner
-from lamp_pddl.solve.solver import relax, relaxation_order
+from lamp_pddl.solve.relaxation import relax, relaxation_order
 
 G, C = Type("gripper"), Type("can")
 NEAR = Predicate("gripper_can_1", (G, C))  # seen in few demos

@@ -9,7 +9,7 @@ from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.planners import OneshotPlanner
 from lamp_pddl.solve.refine import Refiner
 from lamp_pddl.solve.repair import describe, liftable, resets_for, with_resets
-from lamp_pddl.solve.solver import relax
+from lamp_pddl.solve.relaxation import relax
 
 from hand_models import REACH_EXPERT, load_hand_model  # noqa: E402
 
