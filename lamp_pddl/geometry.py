@@ -52,14 +52,22 @@ def quat_conjugate(q: np.ndarray) -> np.ndarray:
     return np.concatenate([-q[..., :3], q[..., 3:]], axis=-1)
 
 
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross`` of ``(..., 3)`` vectors (broadcast), written out: ``np.cross`` spends most of
+    its time on axis bookkeeping, which dominated pose arithmetic in refinement profiles."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
 def quat_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Rotate ``(..., 3)`` vectors by ``(..., 4)`` unit quaternions."""
     q = np.asarray(q, float)
     v = np.asarray(v, float)
     u = q[..., :3]
     w = q[..., 3:]
-    t = 2.0 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
+    t = 2.0 * cross3(u, v)
+    return v + w * t + cross3(u, t)
 
 
 def quat_canonical(q: np.ndarray) -> np.ndarray:
@@ -191,6 +199,13 @@ def rotation_features(q: np.ndarray) -> np.ndarray:
 def finite_vector(values, n: int, field: str, fix: str = "replace NaN/inf by a finite number"
                   ) -> tuple[float, ...]:
     """``values`` as a tuple of ``n`` finite floats, else an InputError naming ``field``."""
+    if isinstance(values, tuple) and len(values) == n:  # the common case, without numpy
+        try:
+            out = tuple(float(x) for x in values)
+        except (TypeError, ValueError):
+            out = None
+        if out is not None and all(map(math.isfinite, out)):
+            return out
     try:
         arr = np.asarray(values, dtype=float).reshape(-1)
     except (TypeError, ValueError) as exc:
@@ -235,9 +250,11 @@ class Pose:
     @staticmethod
     def normalized(position, quaternion) -> "Pose":
         q = finite_vector(quaternion, 4, "quaternion")
-        if math.sqrt(sum(x * x for x in q)) < 1e-9:
+        norm = math.sqrt(sum(x * x for x in q))
+        if norm < 1e-9:
             raise InputError("quaternion", "zero quaternion", "give a non-zero (x, y, z, w)")
-        return Pose(tuple(position), tuple(quat_canonical(np.array(q)).tolist()))
+        q = tuple(x / norm for x in q)  # quat_canonical, in plain floats (the same numbers)
+        return Pose(tuple(position), tuple(-x for x in q) if q[3] < 0.0 else q)
 
     @staticmethod
     def from_xyz_rpy(x=0.0, y=0.0, z=0.0, roll=0.0, pitch=0.0, yaw=0.0) -> "Pose":

@@ -29,8 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lamp_pddl.geometry import matrix_to_quat, quat_angle, quat_from_axis_angle, quat_multiply, quat_to_matrix, \
-    relative_arrays
+from lamp_pddl.geometry import (cross3, matrix_to_quat, quat_angle, quat_from_axis_angle, quat_multiply,
+                                quat_to_matrix, relative_arrays)
 from lamp_pddl.learn.objects import ROBOT, STATIC, LearnerObject
 
 AXES = {"x": 0, "y": 1, "z": 2}
@@ -168,9 +168,9 @@ def features_to_pose(secondary: LearnerObject, feats: np.ndarray, rng: np.random
         k = AXES[secondary.symmetry_axis]
         a = feats[:, 3:6] / np.linalg.norm(feats[:, 3:6], axis=1, keepdims=True)
         helper = np.where(np.abs(a[:, :1]) < 0.9, np.array([[1.0, 0, 0]]), np.array([[0, 1.0, 0]]))
-        u = np.cross(a, helper)
+        u = cross3(a, helper)
         u /= np.linalg.norm(u, axis=1, keepdims=True)
-        v = np.cross(a, u)
+        v = cross3(a, u)
         cols = [None, None, None]
         cols[k], cols[(k + 1) % 3], cols[(k + 2) % 3] = a, u, v
         r = np.stack(cols, axis=-1)
@@ -182,7 +182,7 @@ def features_to_pose(secondary: LearnerObject, feats: np.ndarray, rng: np.random
         c0 = feats[:, 3:6] / np.linalg.norm(feats[:, 3:6], axis=1, keepdims=True)
         c1 = feats[:, 6:9] - np.sum(feats[:, 6:9] * c0, axis=1, keepdims=True) * c0
         c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
-        r = np.stack([c0, c1, np.cross(c0, c1)], axis=-1)
+        r = np.stack([c0, c1, cross3(c0, c1)], axis=-1)
     return pos, matrix_to_quat(r)
 
 
