@@ -53,8 +53,12 @@ class MotionConfig:
     simplify: bool = True
     """Shorten OMPL's path (vertex reduction + rope shortcutting, both bounded by step counts,
     never by wall-clock time, so the result does not depend on machine load)."""
-    validity_resolution: float = 0.002
-    """OMPL's edge-check resolution as a fraction of the space extent (see dependency notes)."""
+    validity_resolution: float = 0.005
+    """OMPL's edge-check resolution as a fraction of the space extent (see dependency notes:
+    0.01 let 2 of 20 Panda paths clip obstacles, 0.002 none). Every returned path is densified
+    and re-checked state by state, and a clipping one is discarded and planned again, so this
+    trades OMPL's checks for occasional retries: 0.005 instead of 0.002 took expert Cafe with
+    8 cans from 65 s to 43 s."""
     max_joint_step: float = 0.02
     """Largest change of a revolute joint between consecutive path states (rad)."""
     max_linear_step: float = 0.01
