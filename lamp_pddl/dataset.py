@@ -67,6 +67,23 @@ class Trajectory:
         held = {g: (self.bodies[k] if k >= 0 else None) for g, k in zip(self.grippers, self.held[t])}
         return WorldState(poses, tuple(self.joints[t]), held)
 
+    def states(self):
+        """``state(t)`` for every step, in order, with the poses normalised once for the whole
+        array (the same numbers as :meth:`state`; the validator walks tens of thousands)."""
+        q = self.poses[..., 3:]
+        norm = np.linalg.norm(q, axis=-1, keepdims=True)
+        if not (np.all(np.isfinite(self.poses)) and np.all(norm >= 1e-9)):
+            yield from (self.state(t) for t in range(self.n_steps))  # let state() name the bad value
+            return
+        q = q / norm
+        q = np.where(q[..., 3:] < 0.0, -q, q)
+        pos = self.poses[..., :3].tolist()
+        quat = q.tolist()
+        for t in range(self.n_steps):
+            poses = {b: Pose._checked(tuple(pos[t][i]), tuple(quat[t][i])) for i, b in enumerate(self.bodies)}
+            held = {g: (self.bodies[k] if k >= 0 else None) for g, k in zip(self.grippers, self.held[t])}
+            yield WorldState(poses, tuple(self.joints[t]), held)
+
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, Trajectory) and self.bodies == other.bodies and self.links == other.links
                 and self.grippers == other.grippers and self.success == other.success

@@ -244,6 +244,15 @@ class Pose:
 
     # constructors -----------------------------------------------------------------
     @staticmethod
+    def _checked(position: tuple[float, ...], quaternion: tuple[float, ...]) -> "Pose":
+        """A pose from plain-float tuples the caller has already checked (finite, unit
+        quaternion): skips validation, for building thousands of trajectory states at once."""
+        p = object.__new__(Pose)
+        object.__setattr__(p, "position", position)
+        object.__setattr__(p, "quaternion", quaternion)
+        return p
+
+    @staticmethod
     def identity() -> "Pose":
         return Pose()
 

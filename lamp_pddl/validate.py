@@ -98,7 +98,7 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
     P, Q = traj.poses[..., :3], traj.poses[..., 3:]
     grip_index = {g: i for i, g in enumerate(traj.grippers)}
     link_index = {n: i for i, n in enumerate(traj.links)}
-    tcp_prev = None
+    tcp_prev, fk_prev = None, {}
     counts = {"collision_checks": 0, "releases": 0, "grasps": 0}
 
     def fail(t, check, bodies, reason):
@@ -112,7 +112,12 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
                 return fail(0, "initial_mismatch", [name], f"{name} does not start at the task's initial pose")
         if np.max(np.abs(np.array(task.initial.joints) - traj.joints[0]), initial=0.0) > 1e-6:
             return fail(0, "initial_mismatch", ["robot"], "the robot does not start at the task's initial joints")
+    # how far every body moved at every step, at once (the same numbers as per step)
+    moved_p_all = np.linalg.norm(P[1:] - P[:-1], axis=-1)
+    moved_a_all = quat_angle(Q[1:], Q[:-1])
+    states = traj.states()
     for t in range(traj.n_steps):
+        state = next(states)
         held_markers = sorted(traj.bodies[int(k)] for k in traj.held[t] if int(k) in markers)
         if held_markers:
             return fail(t, "marker_held", held_markers, f"{held_markers[0]} is a marker (an invisible reference "
@@ -144,8 +149,7 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
             held_prev = set(int(k) for k in traj.held[t - 1] if k >= 0)
             held_now = set(int(k) for k in traj.held[t] if k >= 0)
             for b, name in enumerate(traj.bodies):
-                moved_p = float(np.linalg.norm(P[t, b] - P[t - 1, b]))
-                moved_a = float(quat_angle(Q[t, b], Q[t - 1, b]))
+                moved_p, moved_a = float(moved_p_all[t - 1, b]), float(moved_a_all[t - 1, b])
                 moved = moved_p > config.still_position or moved_a > config.still_angle
                 if b not in held_prev and b not in held_now and moved:
                     return fail(t, "unheld_moved", [name], f"{name} moved {moved_p:.4f} m / {moved_a:.4f} rad "
@@ -157,7 +161,7 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
             for g, gi in grip_index.items():
                 k_prev, k_now = int(traj.held[t - 1, gi]), int(traj.held[t, gi])
                 if k_prev >= 0 and k_prev == k_now and g == "gripper" and tcp is not None:
-                    prev_fk = backend.forward_kinematics(traj.joints[t - 1], [g])[g]
+                    prev_fk = fk_prev[g]  # forward kinematics of step t - 1, computed there
                     rp0, rq0 = _relative(np.array(prev_fk.position), np.array(prev_fk.quaternion),
                                          P[t - 1, k_now], Q[t - 1, k_now])
                     rp1, rq1 = _relative(tcp, np.array(fk[g].quaternion), P[t, k_now], Q[t, k_now])
@@ -170,19 +174,18 @@ def validate_trajectory(backend, traj: Trajectory, config: ValidationConfig = Va
                     counts["releases"] += 1
                     name = traj.bodies[k_prev]
                     still_held = set(int(k) for k in traj.held[t] if k >= 0)
-                    others = fixed + [(specs[traj.bodies[b]], traj.state(t).poses[traj.bodies[b]])
+                    others = fixed + [(specs[traj.bodies[b]], state.poses[traj.bodies[b]])
                                       for b in range(len(traj.bodies)) if b != k_prev and b not in still_held]
-                    pose = traj.state(t).poses[name]
+                    pose = state.poses[name]
                     verdict = check_support(specs[name], pose, others, config.support)
                     if not verdict.supported:
                         return fail(t, "floating_release", [name], verdict.reason)
-        state = traj.state(t)
         counts["collision_checks"] += 1
         if backend.in_collision(state):
             pairs = backend.colliding_pairs(state)
             bodies = sorted({n for pair in pairs for n in pair})
             return fail(t, "collision", bodies, "in collision: " + "; ".join(f"{a}-{b}" for a, b in pairs))
-        tcp_prev = tcp
+        tcp_prev, fk_prev = tcp, fk
     if task is not None and task.goal is not None:
         from lamp_pddl.task import goal_satisfied
 

@@ -106,3 +106,15 @@ def test_held_index_out_of_range():
     with pytest.raises(InputError, match="out of range") as info:
         Trajectory(tr.bodies, tr.links, tr.grippers, tr.poses, tr.link_poses, tr.joints, held, True)
     assert info.value.field == "held[0]"
+
+
+def test_states_are_state_of_every_step_and_a_bad_pose_is_still_named():
+    traj = _traj(6)
+    traj.poses[:, 1, 3:] = [0.0, 0.0, 0.6, -0.8]  # w < 0 and a norm of 1: flipped to w >= 0
+    traj.poses[:, 0, 3:] *= 2.0  # not unit: normalised
+    assert list(traj.states()) == [traj.state(t) for t in range(traj.n_steps)]
+    assert all(type(x) is float for s in traj.states() for p in s.poses.values() for x in p.quaternion)
+    traj.poses[3, 0, 0] = np.nan
+    states = traj.states()
+    with pytest.raises(InputError, match="position"):
+        list(states)
