@@ -201,6 +201,11 @@ class Refiner(TargetSampler, Motions):
         # for drives: an arm move carrying a can off its table changes relations the model keeps
         # in separate steps, and a junk tail of a forbid-iterative plan may still name them.
         keep = (later & self.view.abstract(state, self._links(state))) - self._named(step.delete_effects)
+        held = state.held.get(self.gripper)
+        # a whole-body reach drives the base too: it must keep where the base stands relative to
+        # other bodies, if a later step relies on it (the glass placed at the dining table, then
+        # released there: the release needs the base still at the table)
+        base_keep = {a for a in keep if len(a[1]) == 2 and self._is_base(a[1][0]) and a[1][1] not in (self.gripper, held)}
         try:
             kind, target = self._plan_step(step, state, keep)
             if kind != "drive":
@@ -224,7 +229,10 @@ class Refiner(TargetSampler, Motions):
                         return seg
                     self.backend.set_state(state)
                 if kind == "move" and self._base_joints():
-                    seg = self._reach_with_base(step, state, target, keep, then)
+                    # keeping where the base stands first; else anywhere (the rest-of-plan
+                    # check then replans from what the world is, as before)
+                    seg = self._reach_with_base(step, state, target, base_keep, then, limit=4) if base_keep else None
+                    seg = seg or self._reach_with_base(step, state, target, set(), then)
                     if seg is not None:
                         return seg
                 if kind == "drive" and keep:
@@ -343,7 +351,7 @@ class Refiner(TargetSampler, Motions):
         return None
 
     def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set,
-                         then: set = frozenset()) -> Segment | None:
+                         then: set = frozenset(), limit: int | None = None) -> Segment | None:
         """An arm move the arm cannot reach from where the base stands: whole-body IK chooses a
         base pose, the base drives there (the arm as it is, as in the demos), then the arm moves.
 
@@ -353,18 +361,23 @@ class Refiner(TargetSampler, Motions):
         """
         b = self.backend
         names = list(b.joint_names)
+        arm_only = tuple(n for n in names if n not in self._base_joints())
         tried = 0
         for pose in targets:
-            if tried >= self.cfg.base_reach_candidates or self._out_of_time():
+            if tried >= (limit or self.cfg.base_reach_candidates) or self._out_of_time():
                 break
             if not self._predicted(step, state, pose, "move", keep, base_free=True, then=then):
                 continue
             tried += 1
             b.set_state(state)
-            seed = self._base_seed(state, pose, step)
             q = None
-            # first the arm alone from where the demos stood, then the whole body from there
-            for active in (tuple(n for n in names if n not in self._base_joints()), None):
+            # first the arm alone with the base where it keeps what later steps need (if they
+            # need something of it) or where the demos stood, then the whole body from there
+            stand = self._base_seed(state, pose, step)
+            kept = self._kept_base_seed(state, keep, stand) if keep else None
+            tries = ([(kept, arm_only)] if kept is not None else []) + [(stand, arm_only)]
+            tries.append((tries[0][0], None))
+            for seed, active in tries:
                 try:
                     q = b.inverse_kinematics(self.gripper, pose, q_seed=seed,
                                              config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),

@@ -184,6 +184,32 @@ class TargetSampler:
             q[names.index(name)] = value
         return q
 
+    def _kept_base_seed(self, state: WorldState, keep: set, near: np.ndarray) -> np.ndarray | None:
+        """Joints with the base at a collision-free pose of ``keep``'s base regions (sampled like
+        a drive's targets) nearest the base of ``near`` (where the demos stood for the target),
+        or None if ``keep`` names no base region or no sample is free."""
+        regions = [(a, b, self._region_atom(name, a, b)) for name, (a, b) in sorted(keep)]
+        poses = _interleave([self._base_targets(a, b, r, state) for a, b, r in regions if r is not None])
+        names = list(self.backend.joint_names)
+        index = [names.index(n) for n in self._base_joints()]
+        best, best_d = None, np.inf
+        for pose in poses[: 4 * self.cfg.candidates]:
+            q = np.array(state.joints, dtype=float)
+            x, y, z, w = pose.quaternion
+            q[index] = (pose.position[0], pose.position[1], float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))))
+            d = float(np.hypot(*(q[index[:2]] - near[index[:2]])))
+            if d < best_d and self._predicted_base(state, pose, keep) and not self.backend.config_collides(q):
+                best, best_d = q, d
+        return best
+
+    def _predicted_base(self, state: WorldState, pose: Pose, keep: set) -> bool:
+        """Would ``keep`` hold with the base (and the arm with it) at ``pose``?"""
+        links = dict(self._links(state))
+        base = next(n for n in links if n != self.gripper and n in self.view.vocabulary.index)
+        arm = links[base].inverse() @ links[self.gripper]
+        links[base], links[self.gripper] = pose, pose @ arm
+        return set(keep) <= self.view.abstract(state, links)
+
     def _stays(self, name: str, held: str | None) -> bool:
         o = self.view.objects[self.view.index(name)]
         return o.role != ROBOT and name != held

@@ -101,3 +101,24 @@ def test_a_step_that_only_leaves_a_base_region_drives_the_base_away(reach):
     assert seg is not None, refiner.stats.failures
     end = seg.states[-1]
     assert ("base_can_0", ("base", "can1")) in view.abstract(end, b.forward_kinematics(np.array(end.joints)))
+
+
+def test_a_whole_body_reach_can_start_where_the_base_keeps_what_later_steps_need(reach):
+    # the base seed of a reach that must keep "can1 in reach": a free base pose of that region,
+    # the one nearest where the demos would stand
+    b, view, task, domain, problem = reach
+    refiner = Refiner(b, view)
+    keep = {("base_can_1", ("base", "can1"))}
+    here = np.array(task.initial.joints, float)
+    refiner.rng = np.random.default_rng(7)
+    q = refiner._kept_base_seed(task.initial, keep, here)
+    assert q is not None and not b.config_collides(q)
+    assert np.allclose(q[3:], here[3:])  # only the base joints move
+    assert keep <= view.abstract(task.initial, b.forward_kinematics(q))
+    far = here.copy()
+    far[:2] = task.initial.poses["can1"].position[:2]
+    far[0] += 3.0
+    refiner.rng = np.random.default_rng(7)  # the same candidates: the nearest one to far is chosen
+    q_far = refiner._kept_base_seed(task.initial, keep, far)
+    assert np.hypot(*(q_far[:2] - far[:2])) <= np.hypot(*(q[:2] - far[:2])) + 1e-9
+    assert refiner._kept_base_seed(task.initial, set(), here) is None
