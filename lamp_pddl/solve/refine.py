@@ -357,7 +357,8 @@ class Refiner(TargetSampler, Motions):
 
         A learned placement need not say where the base must be (the demos park at a counter
         in too many ways for a base-counter region), so the plan may have no drive before it;
-        the rest-of-plan check after the step catches a drive that breaks a later step.
+        the rest-of-plan check after the step catches a drive that breaks a later step. With
+        ``keep`` (base relations a later step needs), the base is first tried in those regions.
         """
         b = self.backend
         names = list(b.joint_names)

@@ -176,10 +176,14 @@ class TargetSampler:
         if not regions and not named:
             return q
         region = named[0] if named else min(regions, key=lambda r: abs(float(r.centroid[2]) - target.position[2]))
-        stand = target @ self._sample_relative(base, body, region, 1)[0].inverse()
-        x, y, z, w = stand.quaternion
+        return self._with_base(q, target @ self._sample_relative(base, body, region, 1)[0].inverse())
+
+    def _with_base(self, q: np.ndarray, pose: Pose) -> np.ndarray:
+        """``q`` with the base joints (x, y, yaw) of a planar base standing at ``pose``."""
+        q = np.array(q, dtype=float)
+        x, y, z, w = pose.quaternion
         names = list(self.backend.joint_names)
-        for name, value in zip(self._base_joints(), (stand.position[0], stand.position[1],
+        for name, value in zip(self._base_joints(), (pose.position[0], pose.position[1],
                                                      float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))))):
             q[names.index(name)] = value
         return q
@@ -194,9 +198,7 @@ class TargetSampler:
         index = [names.index(n) for n in self._base_joints()]
         best, best_d = None, np.inf
         for pose in poses[: 4 * self.cfg.candidates]:
-            q = np.array(state.joints, dtype=float)
-            x, y, z, w = pose.quaternion
-            q[index] = (pose.position[0], pose.position[1], float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))))
+            q = self._with_base(state.joints, pose)
             d = float(np.hypot(*(q[index[:2]] - near[index[:2]])))
             if d < best_d and self._predicted_base(state, pose, keep) and not self.backend.config_collides(q):
                 best, best_d = q, d
