@@ -64,8 +64,10 @@ class Trajectory:
 
     def state(self, t: int) -> WorldState:
         poses = {b: Pose.normalized(self.poses[t, i, :3], self.poses[t, i, 3:]) for i, b in enumerate(self.bodies)}
-        held = {g: (self.bodies[k] if k >= 0 else None) for g, k in zip(self.grippers, self.held[t])}
-        return WorldState(poses, tuple(self.joints[t]), held)
+        return WorldState(poses, tuple(self.joints[t]), self._held_at(t))
+
+    def _held_at(self, t: int) -> dict[str, str | None]:
+        return {g: (self.bodies[k] if k >= 0 else None) for g, k in zip(self.grippers, self.held[t])}
 
     def states(self):
         """``state(t)`` for every step, in order, with the poses normalised once for the whole
@@ -81,8 +83,7 @@ class Trajectory:
         quat = q.tolist()
         for t in range(self.n_steps):
             poses = {b: Pose._checked(tuple(pos[t][i]), tuple(quat[t][i])) for i, b in enumerate(self.bodies)}
-            held = {g: (self.bodies[k] if k >= 0 else None) for g, k in zip(self.grippers, self.held[t])}
-            yield WorldState(poses, tuple(self.joints[t]), held)
+            yield WorldState(poses, tuple(self.joints[t]), self._held_at(t))
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, Trajectory) and self.bodies == other.bodies and self.links == other.links

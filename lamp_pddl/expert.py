@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from lamp_pddl.errors import InputError
+from lamp_pddl.geometry import cross3
 
 EXPERT_SCHEMA = "lamp_pddl.expert/1"
 _CHANNELS = {None: -1, "none": 0, "holding": 1, "other": 2}
@@ -72,7 +73,7 @@ class BoxRegion:
         margin = np.min(half - np.abs(pos - (self.low + self.high) / 2), axis=1)
         rot, target = feats[:, 3:], self.rotation
         if self.any_turn and len(target) == 6:  # compare z axes (x column cross y column)
-            rot, target = np.cross(rot[:, :3], rot[:, 3:]), np.cross(target[:3], target[3:])
+            rot, target = cross3(rot[:, :3], rot[:, 3:]), cross3(target[:3], target[3:])
         return np.minimum(margin, self.tolerance - _angle(rot, target))
 
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
@@ -222,12 +223,10 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
             raise InputError(where, "position low/high must be 3 finite numbers with low <= high, orientation a "
                              "nonzero xyzw quaternion", "fix the numbers", str(path))
         rot = rotation_feature(objects[types[1]], quat / np.linalg.norm(quat))
-        rng = np.random.default_rng(k)
-        probes = np.concatenate([rng.uniform(low, high, (64, 3)), np.broadcast_to(rot, (64, len(rot)))], axis=1)
-        region = BoxRegion(types, channel, low, high, rot, tol, probes, str(r.get("meaning", "")),
+        region = BoxRegion(types, channel, low, high, rot, tol, np.empty((0, 3 + len(rot))), str(r.get("meaning", "")),
                            any_turn=turn == "any")
-        by_pair.setdefault(types, {})[k] = replace(region, samples=region.sample(64, rng)) if region.any_turn \
-            else region
+        # the stored samples (probes for free relations) are the region's own sampler's
+        by_pair.setdefault(types, {})[k] = replace(region, samples=region.sample(64, np.random.default_rng(k)))
     out = {}
     for types, ks in sorted(by_pair.items()):
         if sorted(ks) != list(range(1, len(ks) + 1)):

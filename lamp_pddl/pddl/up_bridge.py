@@ -162,6 +162,7 @@ def _read_resets(effects: list, params: tuple[Variable, ...], predicates: dict, 
         groups.setdefault((tuple(eff.forall), eff.condition), []).append(eff)
     form = "(forall (?o - t) (when (and (p ?x ?o) (not (= ?o ?y)) ...) (and (not (p ?x ?o)) (p_0 ?x ?o))))"
     out = []
+    by_name = {v.name: v for v in params}
     for (variables, cond), effs in groups.items():
         first = effs[0]
         if len(variables) != 1 or len(effs) != 2 or any(not e.is_assignment() for e in effs):
@@ -175,7 +176,6 @@ def _read_resets(effects: list, params: tuple[Variable, ...], predicates: dict, 
         cells = [_cell(a, var) for a in gone.fluent.args] if ok else []
         ok = ok and len(cells) == 2 and cells.count(var) == 1 and None not in cells \
             and cells == [_cell(a, var) for a in new.fluent.args]
-        by_name = {v.name: v for v in params}
         if ok:
             pos = 1 - cells.index(var)
             same = {v.name for v in params if v.type.name == var.type.name}

@@ -205,7 +205,8 @@ class Refiner(TargetSampler, Motions):
         # a whole-body reach drives the base too: it must keep where the base stands relative to
         # other bodies, if a later step relies on it (the glass placed at the dining table, then
         # released there: the release needs the base still at the table)
-        base_keep = {a for a in keep if len(a[1]) == 2 and self._is_base(a[1][0]) and a[1][1] not in (self.gripper, held)}
+        base_keep = {a for a in keep
+                     if len(a[1]) == 2 and self._is_base(a[1][0]) and a[1][1] not in (self.gripper, held)}
         try:
             kind, target = self._plan_step(step, state, keep)
             if kind != "drive":
