@@ -41,7 +41,11 @@ def read_mapping(path: str | Path) -> dict[str, Any]:
     path = Path(path)
     if not path.is_file():
         raise InputError("", "file not found", "check the path", str(path))
-    text = path.read_text()
+    try:
+        text = path.read_text()
+    except UnicodeDecodeError:
+        raise InputError("", "not a text file (binary data where YAML or JSON was expected)",
+                         "give the YAML or JSON file here (check the order of the arguments)", str(path)) from None
     try:
         data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
     except (json.JSONDecodeError, yaml.YAMLError) as exc:

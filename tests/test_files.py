@@ -38,6 +38,11 @@ def test_syntax_error_and_missing_file(tmp_path):
     bad.write_text("- a list\n")
     with pytest.raises(InputError, match="mapping"):
         read_mapping(bad)
+    binary = tmp_path / "trajectory.yaml"  # e.g. the arguments of `validate` swapped
+    binary.write_bytes(b"PK\x03\x04\xa9\xff binary")
+    with pytest.raises(InputError, match="not a text file") as info:
+        read_mapping(binary)
+    assert str(binary) in str(info.value) and "order of the arguments" in str(info.value)
 
 
 def test_atomic_write_keeps_old_file_on_failure(tmp_path, monkeypatch):
