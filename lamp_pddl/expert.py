@@ -24,7 +24,7 @@ that orientation (free turns about a symmetry axis are drawn by the refiner, as 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -54,8 +54,17 @@ class BoxRegion:
     threshold: float = 0.0
     any_turn: bool = False
     """Any turn about the primary's vertical is as good (a goal marker in reach of the base,
-    whichever way the marker faces): only the secondary's z axis is compared, and samples draw
-    the turn uniformly, so a base stands all around a target, not on one side of it."""
+    whichever way the marker faces; a plank lying on the table at any yaw): only the direction of
+    the primary's vertical in the secondary's frame is compared (up to the secondary's
+    symmetries), and samples draw the turn uniformly, so a base stands all around a target, not
+    on one side of it."""
+    sample_low: np.ndarray | None = None
+    sample_high: np.ndarray | None = None
+    """Where samples are drawn (inside the box; default the box). A tighter sampler than
+    classifier: a structure built by chaining relations (plank on plank on plank) keeps its
+    error small, while a pose placed relative to one body still classifies for its neighbours."""
+    symmetries: np.ndarray = field(default_factory=lambda: np.eye(3)[None])
+    """``(m, 3, 3)`` rotations leaving the secondary unchanged (for the any-turn comparison)."""
 
     @property
     def centroid(self) -> np.ndarray:
@@ -72,12 +81,27 @@ class BoxRegion:
         half = (self.high - self.low) / 2
         margin = np.min(half - np.abs(pos - (self.low + self.high) / 2), axis=1)
         rot, target = feats[:, 3:], self.rotation
-        if self.any_turn and len(target) == 6:  # compare z axes (x column cross y column)
-            rot, target = cross3(rot[:, :3], rot[:, 3:]), cross3(target[:3], target[3:])
+        if self.any_turn and len(target) == 6:
+            return np.minimum(margin, self.tolerance - self._tilt(rot))
         return np.minimum(margin, self.tolerance - _angle(rot, target))
 
+    def _tilt(self, rot: np.ndarray) -> np.ndarray:
+        """Angle between the primary's vertical seen from the secondary and from the region's
+        orientation (the third matrix row: unchanged by turns about the primary's z), the
+        nearest of the secondary's equivalent frames."""
+        def third_row(r6):  # rows of [x y z] from the two stored columns
+            x, y = r6[..., :3], r6[..., 3:]
+            return np.stack([x[..., 2], y[..., 2], cross3(x, y)[..., 2]], axis=-1)
+
+        target = third_row(self.rotation)
+        rows = np.einsum("ni,mij->nmj", third_row(rot), self.symmetries)  # (n, m, 3): row @ g
+        rows /= np.maximum(np.linalg.norm(rows, axis=-1, keepdims=True), 1e-12)
+        return np.arccos(np.clip(np.max(rows @ (target / np.linalg.norm(target)), axis=1), -1.0, 1.0))
+
     def sample(self, n: int, rng: np.random.Generator) -> np.ndarray:
-        pos = rng.uniform(self.low, self.high, size=(n, 3))
+        low = self.low if self.sample_low is None else self.sample_low
+        high = self.high if self.sample_high is None else self.sample_high
+        pos = rng.uniform(low, high, size=(n, 3))
         rot = np.broadcast_to(self.rotation, (n, len(self.rotation))).copy()
         if self.any_turn and len(self.rotation) == 6:
             t = rng.uniform(-np.pi, np.pi, n)
@@ -190,7 +214,7 @@ def _type_objects(scene, types: tuple[str, ...]) -> dict:
 
 
 def _regions(rels: dict, objects: dict, path: Path) -> dict:
-    from lamp_pddl.learn.relposes import rotation_feature
+    from lamp_pddl.learn.relposes import rotation_feature, symmetry_group
 
     by_pair: dict[tuple[str, str], dict[int, BoxRegion]] = {}
     for name in sorted(rels):
@@ -209,6 +233,8 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
             high = np.asarray(r["position"]["high"], float)
             quat = np.asarray(r.get("orientation", [0.0, 0.0, 0.0, 1.0]), float)
             tol = float(r.get("tolerance", 0.1))
+            sample = r.get("sample", r["position"])
+            s_low, s_high = np.asarray(sample["low"], float), np.asarray(sample["high"], float)
             turn = r.get("turn", "fixed")
             if turn not in ("fixed", "any"):
                 raise ValueError(f"turn must be fixed or any, not {turn!r}")
@@ -216,15 +242,22 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError(where, f"malformed region ({type(exc).__name__}: {exc})",
                              "give position: {low: [x, y, z], high: [x, y, z]}, orientation: [x, y, z, w], "
-                             "tolerance: rad, turn: fixed|any, grasp: none|holding|other (gripper relations only)",
+                             "tolerance: rad, turn: fixed|any, grasp: none|holding|other (gripper relations only), "
+                             "optionally sample: {low: [x, y, z], high: [x, y, z]} inside the position box",
                              str(path)) from None
         if low.shape != (3,) or high.shape != (3,) or quat.shape != (4,) or np.any(high < low) \
                 or not np.all(np.isfinite(np.concatenate([low, high, quat]))) or np.linalg.norm(quat) < 1e-9:
             raise InputError(where, "position low/high must be 3 finite numbers with low <= high, orientation a "
                              "nonzero xyzw quaternion", "fix the numbers", str(path))
+        if s_low.shape != (3,) or s_high.shape != (3,) or not np.all(np.isfinite(np.concatenate([s_low, s_high]))) \
+                or np.any(s_high < s_low) or np.any(s_low < low) or np.any(s_high > high):
+            raise InputError(f"{where}.sample", "the sample box must be 3 finite numbers per corner, low <= high, "
+                             "inside the position box", "shrink it into position: {low, high}", str(path))
         rot = rotation_feature(objects[types[1]], quat / np.linalg.norm(quat))
+        secondary = objects[types[1]]
+        sym = symmetry_group(secondary) if secondary.symmetry_axis and secondary.symmetry_order else np.eye(3)[None]
         region = BoxRegion(types, channel, low, high, rot, tol, np.empty((0, 3 + len(rot))), str(r.get("meaning", "")),
-                           any_turn=turn == "any")
+                           any_turn=turn == "any", sample_low=s_low, sample_high=s_high, symmetries=sym)
         # the stored samples (probes for free relations) are the region's own sampler's
         by_pair.setdefault(types, {})[k] = replace(region, samples=region.sample(64, np.random.default_rng(k)))
     out = {}

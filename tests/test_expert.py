@@ -107,6 +107,8 @@ def test_an_expert_domain_may_use_holding_relations_over_a_gripper_pair(tmp_path
     (("low: [-0.042, -0.042, 0.0295]", "low: [0.1, -0.042, 0.0295]"), "relations.box_can_1"),
     (("box_can_1:", "box_can_3:"), "relations"),
     (("schema: lamp_pddl.expert/1", "schema: lamp_pddl.expert/9"), "schema"),
+    (("    tolerance: 0.05\n  table_can_1:", "    tolerance: 0.05\n    sample: {low: [0, 0, 0.1], high: [0, 0, 0.2]}\n"
+      "  table_can_1:"), "relations.gripper_can_2.sample"),  # a sample box outside the region's box
 ])
 def test_bad_expert_yaml_names_file_and_field(tmp_path, edit, field):
     d = _copy(tmp_path)
@@ -203,4 +205,75 @@ def test_dinner_expert_sets_a_bowl_and_a_glass_and_the_trajectory_validates(tmp_
             kind, obj, goal = s.split()[0][len("(place_"):], s.split()[3], s.split()[4]
             assert steps[i + 1] == f"(release_{kind} gripper1 {obj} {goal}"
     assert sum(s.startswith("(place_bowl") for s in steps) == 1 and sum(s.startswith("(place_glass") for s in steps) == 1
+    assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
+
+
+def test_a_sample_box_draws_inside_itself_while_the_region_classifies_its_whole_box():
+    model = load_any_model("expert:keva")
+    cross = model.regions[("plank", "plank")][0]  # "a leg and the cross plank on its end"
+    x = cross.sample(300, np.random.default_rng(0))
+    assert np.all((x[:, :3] >= cross.sample_low) & (x[:, :3] <= cross.sample_high))
+    assert np.all(cross.sample_high - cross.sample_low <= 0.001 + 1e-12)  # 0.5 mm either way
+    edge = x.copy()
+    edge[:, :3] = cross.low + 0.0005  # near the classifier's corner, far outside the sampler's
+    assert np.all(cross.score(x) >= 0) and np.all(cross.score(edge) >= 0)
+
+
+def test_any_turn_of_a_box_that_equals_itself_turned_over_compares_only_its_vertical():
+    # table_plank_2: a plank on end on the table, any yaw, either end up; lying flat it is not
+    from lamp_pddl.learn.relposes import rotation_feature
+
+    model = load_any_model("expert:keva")
+    on_end = model.regions[("table", "plank")][1]
+    scene = get_domain("keva").training_scene()
+    from lamp_pddl.learn.objects import learner_objects
+    plank = next(o for o in learner_objects(scene, (), "x") if o.type == "plank")
+    rng = np.random.default_rng(3)
+
+    def feats(quats):
+        rot = np.array([rotation_feature(plank, np.asarray(q, float)) for q in quats])
+        return np.concatenate([np.tile([0.1, 0.1, 0.084], (len(quats), 1)), rot], axis=1)
+
+    def q_mul(a, b):
+        from lamp_pddl.geometry import quat_multiply
+        return quat_multiply(np.asarray(a, float), np.asarray(b, float))
+
+    up = (0.0, -np.sqrt(0.5), 0.0, np.sqrt(0.5))  # plank x to the table's z
+    down = (0.0, np.sqrt(0.5), 0.0, np.sqrt(0.5))  # the other end up
+    yaws = rng.uniform(-np.pi, np.pi, 50)
+    turned = [q_mul((0.0, 0.0, np.sin(t / 2), np.cos(t / 2)), q) for t in yaws for q in (up, down)]
+    assert np.all(on_end.score(feats(turned)) >= 0)
+    flat = [(0.0, 0.0, np.sin(t / 2), np.cos(t / 2)) for t in yaws]
+    assert np.all(on_end.score(feats(flat)) < 0)
+
+
+def test_keva_expert_abstracts_a_pi_and_names_its_legs_by_the_marker():
+    model = load_any_model("expert:keva")
+    task = get_domain("keva").test_task("single_pi_3")
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    init = view.abstract(task.initial, links)
+    assert {("table_plank_1", ("table", f"plank{i}")) for i in (1, 2, 3)} <= init
+    assert {(f"free_gripper_plank_{k}", ("gripper",)) for k in (1, 2, 3, 4)} <= init
+    from lamp_pddl.solve.goals import transcribe
+    goal = {a for a in transcribe(view, task, links, np.random.default_rng(0)) if not a[0].startswith("gripper")}
+    assert goal == {("loc_plank_1", ("goal1", "plank1")), ("loc_plank_2", ("goal1", "plank2")),
+                    ("table_plank_2", ("table", "plank1")), ("table_plank_2", ("table", "plank2")),
+                    ("plank_plank_1", ("plank1", "plank3")), ("plank_plank_1", ("plank2", "plank3"))}
+
+
+def test_keva_expert_builds_a_pi_and_the_trajectory_validates(tmp_path):
+    task_file = get_domain("keva").test_task("single_pi_3").save(tmp_path / "task.yaml")
+    out = tmp_path / "out"
+    assert main(["solve", "expert:keva", str(task_file), "-o", str(out), "--timeout", "180"]) == 0
+    result = json.loads((out / "result.json").read_text())
+    assert result["status"] == "solved"
+    steps = (out / "plan.txt").read_text().splitlines()
+    # each leg: picked, stood on end in the staging band, taken again from the top, stood at its
+    # slot; the cross plank: picked and laid across both legs
+    assert sum(s.startswith("(stand_in_staging") for s in steps) == 2
+    assert sum(s.startswith("(leg_at_slot_") for s in steps) == 2
+    assert [s.split()[0] for s in steps if s.startswith("(cross_")] == ["(cross_on_slots_12"]
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0

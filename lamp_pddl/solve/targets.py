@@ -126,8 +126,12 @@ class TargetSampler:
             rels = [rel for rel in rels if not self._overlaps(a, b, rel, world)][: self.cfg.placements]
             return self._placements(b, [world[a] @ rel for rel in rels], grasp, g)
         if held is not None and a == held and self._stays(b, held):
+            # b's frame in a sample is one of b's equivalent frames: each of them puts the held
+            # body elsewhere around b (a leg on a cross plank's top, or under it)
             grasp = g.inverse() @ world[held]
-            return [world[b] @ rel.inverse() @ grasp.inverse() for rel in self._sample_relative(a, b, region, n)]
+            turns = self._symmetries(b)
+            poses = [world[b] @ h @ rel.inverse() for rel in self._sample_relative(a, b, region, n) for h in turns]
+            return self._placements(a, poses, grasp, g)
         return []
 
     def _grasp_targets(self, step, obj: str, state: WorldState) -> list[Pose]:

@@ -34,3 +34,37 @@ def test_upright_accepts_a_yawed_or_slightly_tilted_base_but_not_a_turned_over_o
     assert _upright(_turned(0.1))
     assert not _upright(_turned(np.pi))
     assert not _upright(_turned(np.pi / 2, axis=(0, 1, 0)))
+
+
+def test_a_held_body_placed_relative_to_a_symmetric_one_is_tried_on_every_side_of_it():
+    # "a leg on the middle of a cross plank" (Keva expert): the cross plank looks the same
+    # turned over, so a sample's cross frame is one of four; each puts the leg on another side
+    # of the plank. The candidates must include the leg standing on top, not only hanging under it.
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.expert import load_any_model
+    from lamp_pddl.registry import create_backend
+    from lamp_pddl.scene import WorldState
+    from lamp_pddl.solve.abstraction import TaskView
+    from lamp_pddl.solve.goals import goal_configuration
+    from lamp_pddl.solve.refine import Refiner
+
+    model = load_any_model("expert:keva")
+    task = get_domain("keva").test_task("pi_tower_9")
+    built, _ = goal_configuration(task)
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    gripper = b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
+    top_grasp = Pose.normalized((0.0, 0.0, 0.0756), (-0.5, 0.5, 0.5, 0.5))  # plank in the hand's frame
+    poses = dict(task.initial.poses)
+    poses.update({n: built.poses[n] for n in ("plank4", "plank5", "plank6")})  # one pi with its cross
+    poses["plank8"] = gripper @ top_grasp
+    state = WorldState(poses, task.initial.joints, {b.grippers[0]: "plank8"})
+    b.set_state(state)
+    refiner = Refiner(b, view)
+    across = model.regions[("plank", "plank")][1]
+    targets = refiner._region_targets("plank8", "plank6", across, state, "plank8")
+    cross_z = poses["plank6"].position[2]
+    legs = [(t @ top_grasp).position[2] - cross_z for t in targets]
+    assert len(targets) >= 4 * refiner.cfg.candidates
+    assert max(legs) > 0.06 and min(legs) < -0.06  # on top of the cross and under it
