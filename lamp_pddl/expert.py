@@ -18,8 +18,9 @@ the primary has room for another t2", exactly as for a learned model.
 
 :func:`load_expert` returns a :class:`~lamp_pddl.learn.model.LearnedModel` whose regions are
 :class:`BoxRegion`: a relative pose is a member when its position lies in the box and its
-orientation is within ``tolerance`` of the stated one; samples are uniform in the box at exactly
-that orientation (free turns about a symmetry axis are drawn by the refiner, as for learned regions).
+orientation is within ``tolerance`` of the stated one; samples are uniform in the box (or in a
+tighter ``sample`` box inside it) at exactly that orientation (free turns about a symmetry axis
+are drawn by the refiner, as for learned regions).
 """
 from __future__ import annotations
 
@@ -253,8 +254,8 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
                 or np.any(s_high < s_low) or np.any(s_low < low) or np.any(s_high > high):
             raise InputError(f"{where}.sample", "the sample box must be 3 finite numbers per corner, low <= high, "
                              "inside the position box", "shrink it into position: {low, high}", str(path))
-        rot = rotation_feature(objects[types[1]], quat / np.linalg.norm(quat))
         secondary = objects[types[1]]
+        rot = rotation_feature(secondary, quat / np.linalg.norm(quat))
         sym = symmetry_group(secondary) if secondary.symmetry_axis and secondary.symmetry_order else np.eye(3)[None]
         region = BoxRegion(types, channel, low, high, rot, tol, np.empty((0, 3 + len(rot))), str(r.get("meaning", "")),
                            any_turn=turn == "any", sample_low=s_low, sample_high=s_high, symmetries=sym)
