@@ -1,7 +1,8 @@
 """Solve times per domain and task size: abstraction / task planning / refinement, and the top-k table.
 
 For each domain it learns a model from ``DATA/<domain><n>`` (generated first if missing, like
-bench_learn), solves the domain's test tasks (``--tasks`` names, default all) with the chosen plan
+bench_learn), solves the domain's test tasks (``--tasks`` names, default all; one list may name tasks
+of several domains, each domain solving the ones it has) with the chosen plan
 generators, and prints one row per (task, model, generator): status, objects, plan length, plans tried,
 samples, and seconds split into abstraction, task planning, refinement and total. Every solved
 trajectory has passed the validator (the solver validates before it reports ``solved``).
@@ -34,9 +35,19 @@ def main() -> None:
     ap.add_argument("--timeout", type=float, default=300.0)
     ap.add_argument("--data", default=str(Path(tempfile.gettempdir()) / "lamp_bench"))
     args = ap.parse_args()
+    domains = [d for d in args.domains.split(",") if d]
+    wanted = None if args.tasks == "all" else [t for t in args.tasks.split(",") if t]
+    if wanted:  # one list for all domains: each domain solves the names it has
+        unknown = [t for t in wanted if not any(t in get_domain(d).test_tasks() for d in domains)]
+        if unknown:
+            ap.error(f"no test task {', '.join(unknown)} in {', '.join(domains)} (lamp-pddl problem DOMAIN --list)")
     print(f"{'domain':<8} {'task':<22} {'model':<7} {'topk':<8} {'status':<18} {'objs':>4} {'plan':>4} {'plans':>5} "
           f"{'samples':>7} {'abstr':>6} {'plan s':>7} {'refine':>7} {'total':>7}")
-    for name in [d for d in args.domains.split(",") if d]:
+    for name in domains:
+        tasks = get_domain(name).test_tasks()
+        names = list(tasks) if wanted is None else [t for t in wanted if t in tasks]
+        if not names:
+            continue
         root = Path(args.data) / f"{name}{args.n}"
         if not (root / "manifest.json").is_file():
             subprocess.run([sys.executable, "-m", "lamp_pddl", "demos", name, "-n", str(args.n), "--seed", "0",
@@ -47,9 +58,6 @@ def main() -> None:
             models["learned"] = learn(root)[0]
         if "expert" in kinds:
             models["expert"] = load_expert(expert_dir(name))
-        domain = get_domain(name)
-        tasks = domain.test_tasks()
-        names = list(tasks) if args.tasks == "all" else args.tasks.split(",")
         for tname in names:
             task = tasks[tname]()
             for topk in args.topk.split(","):
