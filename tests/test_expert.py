@@ -11,9 +11,13 @@ from lamp_pddl.cli.main import main
 from lamp_pddl.domains import get_domain
 from lamp_pddl.errors import InputError
 from lamp_pddl.expert import BoxRegion, expert_dir, load_any_model, load_expert
+from lamp_pddl.geometry import quat_multiply
 from lamp_pddl.learn.model import LearnedModel
+from lamp_pddl.learn.objects import learner_objects
+from lamp_pddl.learn.relposes import rotation_feature
 from lamp_pddl.registry import create_backend
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.goals import transcribe
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKING = get_domain("packing")
@@ -221,12 +225,9 @@ def test_a_sample_box_draws_inside_itself_while_the_region_classifies_its_whole_
 
 def test_any_turn_of_a_box_that_equals_itself_turned_over_compares_only_its_vertical():
     # table_plank_2: a plank on end on the table, any yaw, either end up; lying flat it is not
-    from lamp_pddl.learn.relposes import rotation_feature
-
     model = load_any_model("expert:keva")
     on_end = model.regions[("table", "plank")][1]
     scene = get_domain("keva").training_scene()
-    from lamp_pddl.learn.objects import learner_objects
     plank = next(o for o in learner_objects(scene, (), "x") if o.type == "plank")
     rng = np.random.default_rng(3)
 
@@ -234,14 +235,10 @@ def test_any_turn_of_a_box_that_equals_itself_turned_over_compares_only_its_vert
         rot = np.array([rotation_feature(plank, np.asarray(q, float)) for q in quats])
         return np.concatenate([np.tile([0.1, 0.1, 0.084], (len(quats), 1)), rot], axis=1)
 
-    def q_mul(a, b):
-        from lamp_pddl.geometry import quat_multiply
-        return quat_multiply(np.asarray(a, float), np.asarray(b, float))
-
     up = (0.0, -np.sqrt(0.5), 0.0, np.sqrt(0.5))  # plank x to the table's z
     down = (0.0, np.sqrt(0.5), 0.0, np.sqrt(0.5))  # the other end up
     yaws = rng.uniform(-np.pi, np.pi, 50)
-    turned = [q_mul((0.0, 0.0, np.sin(t / 2), np.cos(t / 2)), q) for t in yaws for q in (up, down)]
+    turned = [quat_multiply(np.array([0.0, 0.0, np.sin(t / 2), np.cos(t / 2)]), np.array(q)) for t in yaws for q in (up, down)]
     assert np.all(on_end.score(feats(turned)) >= 0)
     flat = [(0.0, 0.0, np.sin(t / 2), np.cos(t / 2)) for t in yaws]
     assert np.all(on_end.score(feats(flat)) < 0)
@@ -257,7 +254,6 @@ def test_keva_expert_abstracts_a_pi_and_names_its_legs_by_the_marker():
     init = view.abstract(task.initial, links)
     assert {("table_plank_1", ("table", f"plank{i}")) for i in (1, 2, 3)} <= init
     assert {(f"free_gripper_plank_{k}", ("gripper",)) for k in (1, 2, 3, 4)} <= init
-    from lamp_pddl.solve.goals import transcribe
     goal = {a for a in transcribe(view, task, links, np.random.default_rng(0)) if not a[0].startswith("gripper")}
     assert goal == {("loc_plank_1", ("goal1", "plank1")), ("loc_plank_2", ("goal1", "plank2")),
                     ("table_plank_2", ("table", "plank1")), ("table_plank_2", ("table", "plank2")),

@@ -267,10 +267,7 @@ class Refiner(TargetSampler, Motions):
         poses = dict(state.poses)
         grasp = links[self.gripper].inverse() @ poses[held] if held else None
         if kind == "drive":
-            base = next(n for n in links if n != self.gripper and n in self.view.vocabulary.index)
-            arm = links[base].inverse() @ links[self.gripper]
-            links[base] = pose
-            links[self.gripper] = pose @ arm
+            links = self._base_moved(links, pose)
         else:
             links[self.gripper] = pose
         if held:

@@ -200,21 +200,23 @@ class TargetSampler:
         poses = _interleave([self._base_targets(a, b, r, state) for a, b, r in regions if r is not None])
         names = list(self.backend.joint_names)
         index = [names.index(n) for n in self._base_joints()]
+        links, keep = self._links(state), set(keep)
         best, best_d = None, np.inf
         for pose in poses[: 4 * self.cfg.candidates]:
             q = self._with_base(state.joints, pose)
             d = float(np.hypot(*(q[index[:2]] - near[index[:2]])))
-            if d < best_d and self._predicted_base(state, pose, keep) and not self.backend.config_collides(q):
+            if d < best_d and keep <= self.view.abstract(state, self._base_moved(links, pose)) \
+                    and not self.backend.config_collides(q):
                 best, best_d = q, d
         return best
 
-    def _predicted_base(self, state: WorldState, pose: Pose, keep: set) -> bool:
-        """Would ``keep`` hold with the base (and the arm with it) at ``pose``?"""
-        links = dict(self._links(state))
+    def _base_moved(self, links: dict[str, Pose], pose: Pose) -> dict[str, Pose]:
+        """``links`` with the base at ``pose`` and the gripper carried along (the arm as it is)."""
+        links = dict(links)
         base = next(n for n in links if n != self.gripper and n in self.view.vocabulary.index)
         arm = links[base].inverse() @ links[self.gripper]
         links[base], links[self.gripper] = pose, pose @ arm
-        return set(keep) <= self.view.abstract(state, links)
+        return links
 
     def _stays(self, name: str, held: str | None) -> bool:
         o = self.view.objects[self.view.index(name)]
