@@ -188,10 +188,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_inspect)
 
-    from lamp_pddl.cli import learn_cmds, solve_cmds
+    from lamp_pddl.cli import eval_cmds, learn_cmds, solve_cmds
 
     learn_cmds.add_commands(sub)
     solve_cmds.add_commands(sub)
+    eval_cmds.add_commands(sub)
     return parser
 
 

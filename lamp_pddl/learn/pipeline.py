@@ -7,8 +7,9 @@ A chain of the stage functions (each testable alone)::
 
 Only successful demos are learned from: a truncated or aborted demo stops part-way through a
 motion, so its last state change is not a completed transition (and the paper, too, learns
-from the successful half). The demos used are the first ``max_demos`` by number, so a run is
-fully determined by the dataset, ``max_demos`` and ``seed``.
+from the successful half). The demos used are ``demo_ids`` (default all), then the first
+``max_demos`` of those by number, so a run is fully determined by the dataset, the config and
+``seed``.
 """
 from __future__ import annotations
 
@@ -37,6 +38,9 @@ STAGES = ("read demos", "relative poses", "regions", "abstract traces", "actions
 class LearnConfig:
     seed: int = 0
     max_demos: int | None = None
+    demo_ids: tuple[int, ...] | None = None
+    """Learn from exactly these demos of the dataset (before ``max_demos``); the evaluation
+    draws them from a pool. None: all demos."""
     min_action_fraction: float = 0.03
     """An action needs transitions from at least this fraction of successful demos (and >= 2).
     A demonstrator with a curriculum of many small tasks shows each rarely: Keva's 15 training
@@ -66,6 +70,12 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
     ds = Dataset.open(root)
     m = ds.manifest
     ids = ds.demo_ids()
+    if cfg.demo_ids is not None:
+        missing = sorted(set(cfg.demo_ids) - set(ids))
+        if missing:
+            raise InputError("demo_ids", f"demo {missing[0]} is not in the dataset ({len(ids)} demos)",
+                             "choose demo numbers the dataset has (`lamp-pddl inspect`)", str(root))
+        ids = sorted(set(cfg.demo_ids))
     if cfg.max_demos is not None:
         ids = ids[:cfg.max_demos]
     if not ids:
@@ -116,7 +126,8 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
 
     types = tuple(sorted({o.type for o in objects}))
     free_pairs = tuple(pv.table.types for pv in vocab.pairs if objects[pv.table.pairs[0][0]].role != STATIC)
-    config = {"seed": cfg.seed, "max_demos": cfg.max_demos, "min_action_fraction": cfg.min_action_fraction,
+    config = {"seed": cfg.seed, "max_demos": cfg.max_demos,
+              "demo_ids": None if cfg.demo_ids is None else sorted(set(cfg.demo_ids)), "min_action_fraction": cfg.min_action_fraction,
               "holding_relations": cfg.holding_relations,
               "rest": asdict(cfg.rest), "regions": asdict(rcfg), "actions": asdict(acfg),
               "dataset": {"domain": m.domain, "robot": m.robot, "generator": m.generator, "seed": m.seed,

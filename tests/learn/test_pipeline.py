@@ -179,3 +179,15 @@ def test_plot_regions_writes_one_png_per_relation(packing_model, tmp_path):
 def test_max_demos_limits_the_demos_read(packing):
     _, stats = learn(packing, LearnConfig(max_demos=10))
     assert stats["demos"] == 10
+
+
+def test_demo_ids_choose_exactly_the_demos_read(packing):
+    from lamp_pddl.dataset import Dataset
+
+    ids = (3, 1, 7, 12, 20, 21, 30, 33, 38, 39, 5, 9)
+    model, stats = learn(packing, LearnConfig(demo_ids=ids))
+    ds = Dataset.open(packing)
+    assert stats["demos"] == len(ids) and stats["successful"] == sum(ds.read_demo(i).success for i in ids)
+    assert model.config["demo_ids"] == sorted(ids)
+    with pytest.raises(InputError, match="demo 40 is not in the dataset"):
+        learn(packing, LearnConfig(demo_ids=(1, 40)))

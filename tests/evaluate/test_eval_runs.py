@@ -1,0 +1,101 @@
+"""A tiny real evaluation (packing, one seed, two tasks): learn, solve with FD and OMPL, validate, resume."""
+import json
+
+import pytest
+
+from lamp_pddl.cli.main import main
+from lamp_pddl.dataset import Dataset
+from lamp_pddl.errors import InputError
+from lamp_pddl.evaluate.records import read_runs
+from lamp_pddl.evaluate.runs import EvalConfig, learn_one, sample_demos, solve_one
+
+TASKS = "pack1_layout0,pack2_layout0"
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    out = tmp_path_factory.mktemp("eval") / "packing"
+    args = ["evaluate", "packing", "-o", str(out), "--demos", "20", "--seeds", "1", "--tasks", TASKS,
+            "--pool-size", "24", "--timeout", "60", "--jobs", "2", "--quiet"]
+    assert main(args) == 0
+    return out, args
+
+
+def test_every_solve_is_recorded_validated_and_summarised(results):
+    out, _ = results
+    rows = sorted(read_runs(out / "runs.jsonl"), key=lambda r: (r["model"], r["task"]))
+    assert [(r["model"], r["demos"], r["task"]) for r in rows] == [
+        ("expert", None, "pack1_layout0"), ("expert", None, "pack2_layout0"),
+        ("learned", 20, "pack1_layout0"), ("learned", 20, "pack2_layout0")]
+    for r in rows:
+        assert r["status"] == "solved" and r["valid"] is True and r["success"] is True, r
+        where = out / "solves" / ("expert/s0" if r["model"] == "expert" else "learned/n20_s0") / r["task"]
+        assert (where / "trajectory.npz").is_file() and (where / "plan.txt").read_text().strip()
+    learned = [r for r in rows if r["model"] == "learned"]
+    assert all(r["train_objects"] == 1 and 0 < r["successful_demos"] <= 20 for r in learned)
+    record = json.loads((out / "models" / "n20_s0.json").read_text())
+    assert record["demo_ids"] == sample_demos(list(range(24)), 20, 0) and record["error"] is None
+    assert (out / "models" / "n20_s0" / "domain.pddl").is_file()
+    summary = (out / "summary.md").read_text()
+    assert "| learned | 20 (" in summary and "| pack2_layout0 | 2 | 1/1 | 1/1 |" in summary
+    assert "| 20 | 1 | 2 | 2.0x ± 0.0 | 2.0x |" in summary  # generalization: 2 cans solved, 1 per demo
+    assert sorted(p.name for p in (out / "figures").iterdir()) == sorted(
+        f"{n}.{e}" for n in ("generalization", "success_vs_demos", "time_vs_objects") for e in ("png", "svg"))
+
+
+def test_a_rerun_resumes_and_only_adds_what_is_missing(results):
+    out, args = results
+    before = (out / "runs.jsonl").read_bytes()
+    assert main(args) == 0
+    assert (out / "runs.jsonl").read_bytes() == before
+    more = list(args)
+    more[more.index("--tasks") + 1] = TASKS + ",pack1_layout1"
+    assert main(more) == 0
+    added = read_runs(out / "runs.jsonl")[4:]
+    assert sorted((r["model"], r["task"]) for r in added) == [("expert", "pack1_layout1"), ("learned", "pack1_layout1")]
+    assert (out / "runs.jsonl").read_bytes().startswith(before)
+
+
+def test_a_resume_with_another_timeout_is_refused(results, capsys):
+    out, args = results
+    other = list(args)
+    other[other.index("--timeout") + 1] = "30"
+    assert main(other) == 2
+    err = capsys.readouterr().err
+    assert "config.json" in err and "timeout" in err and "new results directory" in err
+
+
+def test_a_sample_without_a_successful_demo_is_recorded_as_learn_failed(results, tmp_path):
+    out, _ = results
+    pool = out / "pool"
+    ds = Dataset.open(pool)
+    failed = {i for i in ds.demo_ids() if not ds.read_demo(i).success}
+    seed = next(s for s in range(100) if sample_demos(ds.demo_ids(), 1, s)[0] in failed)
+    rec = learn_one(str(pool), str(tmp_path), 1, seed)
+    assert rec["error"] and "none of the 1 demos is successful" in rec["error"]
+    row = solve_one(EvalConfig("packing"), str(tmp_path), "learned", 1, seed, "pack1_layout0", rec)
+    assert row["status"] == "learn_failed" and row["success"] is False and row["train_objects"] == 1
+
+
+def test_demo_samples_are_nested_over_counts_and_differ_by_seed():
+    ids = list(range(100))
+    a40, a80 = sample_demos(ids, 40, 0), sample_demos(ids, 80, 0)
+    assert set(a40) <= set(a80) and a40 == sorted(a40) and len(set(a80)) == 80
+    assert sample_demos(ids, 40, 1) != a40 and sample_demos(ids, 40, 0) == a40
+
+
+def test_bad_settings_are_named():
+    with pytest.raises(InputError, match="no test task 'nosuch'"):
+        EvalConfig("packing", tasks=("nosuch",)).check()
+    with pytest.raises(InputError, match="--pool-size: 50 is below the largest demo count 200"):
+        EvalConfig("packing", pool_size=50).check()
+    with pytest.raises(InputError, match="--demos"):
+        EvalConfig("packing", demos=(0,)).check()
+    with pytest.raises(InputError, match="--jobs"):
+        EvalConfig("packing", jobs=0).check()
+
+
+def test_a_bad_demo_list_on_the_command_line_is_named(tmp_path, capsys):
+    assert main(["evaluate", "packing", "-o", str(tmp_path / "r"), "--demos", "40,x"]) == 2
+    assert "--demos: '40,x' is not a comma-separated list of integers" in capsys.readouterr().err
+    assert not (tmp_path / "r").exists()
