@@ -244,7 +244,7 @@ def evaluate(cfg: EvalConfig, out: str | Path, quiet: bool = True) -> list[dict[
     done = {run_key(r) for r in rows}
     tasks = cfg.task_names()
     units = [("learned", n, s) for n in sorted(set(cfg.demos)) for s in range(cfg.seeds)]
-    if cfg.expert:
+    if cfg.expert and has_expert(cfg.domain):  # the summary says when a domain has none
         units += [("expert", None, s) for s in range(cfg.seeds)]
     pending = [(u, t) for u in units for t in tasks if (u[0], u[1], u[2], t) not in done]
     show = not quiet and sys.stderr.isatty()
@@ -252,6 +252,17 @@ def evaluate(cfg: EvalConfig, out: str | Path, quiet: bool = True) -> list[dict[
         _run(cfg, out, pending, rows, show, quiet)
     write_summary(out, rows)
     return rows
+
+
+def has_expert(domain: str) -> bool:
+    """Does the built-in domain ship a hand-written expert model (``domains/<name>/expert``)?"""
+    from lamp_pddl.expert import expert_dir
+
+    try:
+        expert_dir(domain)
+    except InputError:
+        return False
+    return True
 
 
 def write_summary(out: Path, rows: list[dict[str, Any]]) -> list[Path]:

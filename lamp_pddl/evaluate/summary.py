@@ -116,6 +116,8 @@ def render_summary(rows: list[dict[str, Any]], config: dict[str, Any] | None = N
         lines += ["Settings: " + ", ".join(f"{k} {config[k]}" for k in sorted(config) if k != "schema") + ".", ""]
     if not rows:
         return "\n".join(lines + ["No solves recorded yet.", ""])
+    if not any(r["model"] == "expert" for r in rows):
+        lines += ["No expert rows: the domain has no hand-written expert model, or it was skipped (--no-expert).", ""]
     lines += ["## Success rate (solved and validated), over seeds", "",
               "| model | demos (successful) | seeds | tasks | success | median solve s | plans tried |",
               "|---|---|---|---|---|---|---|"]

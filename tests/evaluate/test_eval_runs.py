@@ -9,6 +9,8 @@ from lamp_pddl.errors import InputError
 from lamp_pddl.evaluate.records import read_runs
 from lamp_pddl.evaluate.runs import EvalConfig, learn_one, sample_demos, solve_one
 
+from eval_rows import row
+
 TASKS = "pack1_layout0,pack2_layout0"
 
 
@@ -99,3 +101,18 @@ def test_a_bad_demo_list_on_the_command_line_is_named(tmp_path, capsys):
     assert main(["evaluate", "packing", "-o", str(tmp_path / "r"), "--demos", "40,x"]) == 2
     assert "--demos: '40,x' is not a comma-separated list of integers" in capsys.readouterr().err
     assert not (tmp_path / "r").exists()
+
+
+def test_a_domain_without_an_expert_model_gets_learned_rows_only(monkeypatch, tmp_path):
+    from lamp_pddl.evaluate import runs
+
+    assert runs.has_expert("packing") and not runs.has_expert("jenga")
+    seen = []
+    def fake_run(cfg, out, pending, rows, show, quiet):  # what would be solved, without solving it
+        seen.extend(pending)
+        rows.append(row(domain="jenga", demos=5, task="arch_3"))
+
+    monkeypatch.setattr(runs, "_run", fake_run)
+    runs.evaluate(EvalConfig("jenga", demos=(5,), seeds=1, tasks=("arch_3",)), tmp_path / "jenga")
+    assert seen == [(("learned", 5, 0), "arch_3")]
+    assert "No expert rows" in (tmp_path / "jenga" / "summary.md").read_text()
