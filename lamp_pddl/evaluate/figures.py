@@ -63,16 +63,20 @@ def write_figures(rows: list[dict[str, Any]], out: str | Path) -> list[Path]:
 def _fig_generalization(plt, domains):
     fig, ax = plt.subplots(figsize=(1.2 + 1.1 * max(1, len(domains)), 3.2))
     x = np.arange(len(domains))
-    means, stds, paper = [], [], []
+    means, stds = [], []
     for rows in domains.values():
         gen = generalization(rows)
         last = gen[-1] if gen else {"mean": 0.0, "std": 0.0}
         means.append(last["mean"])
         stds.append(last["std"])
     paper = [PAPER_FACTOR.get(d, np.nan) for d in domains]
-    ax.bar(x - 0.18, means, 0.36, yerr=stds, capsize=3, label="lamp_pddl (largest demo count)", color="tab:blue")
+    ours = ax.bar(x - 0.18, means, 0.36, yerr=stds, capsize=3, label="lamp_pddl (largest demo count)",
+                  color="tab:blue")
+    ax.bar_label(ours, fmt="%.1fx", fontsize=7, padding=2)
     ax.bar(x + 0.18, paper, 0.36, label="paper (LAMP)", color="tab:gray", alpha=0.6)
     ax.axhline(1.0, color="black", linestyle="--", linewidth=1, label="1x: imitation")
+    top = max([1.0, *(m + s for m, s in zip(means, stds)), *(p for p in paper if p == p)])
+    ax.set_ylim(0, top * 1.45)  # room for the legend above the bars
     ax.set_xticks(x, list(domains))
     ax.set_ylabel("generalization factor\n(objects solved / objects in a demo)")
     ax.legend(loc="upper left", fontsize=7)
