@@ -26,6 +26,7 @@ missing. Parallel: learning and solving go through joblib (``jobs`` processes); 
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
 from dataclasses import asdict, dataclass
@@ -35,7 +36,7 @@ from typing import Any
 import numpy as np
 
 from lamp_pddl.errors import InputError, LampError
-from lamp_pddl.evaluate.records import append, model_label, repair, run_key
+from lamp_pddl.evaluate.records import SCHEMA, append, model_label, repair, run_key
 from lamp_pddl.files import read_mapping, write_atomic
 
 CONFIG_SCHEMA = "lamp_pddl.eval_config/1"
@@ -142,8 +143,9 @@ def pool_dir(cfg: EvalConfig, out: Path, quiet: bool = True) -> Path:
                              "generate more demos into it or ask for fewer", str(root))
         return root
     root = out / "pool"
-    generate_dataset(DemoConfig(cfg.domain, cfg.pool_size or 2 * max(cfg.demos), seed=cfg.pool_seed,
-                                jobs=max(1, cfg.jobs)), root, quiet=quiet)
+    jobs = (os.cpu_count() or 1) if cfg.jobs == -1 else cfg.jobs
+    generate_dataset(DemoConfig(cfg.domain, cfg.pool_size or 2 * max(cfg.demos), seed=cfg.pool_seed, jobs=jobs),
+                     root, quiet=quiet)
     return root
 
 
@@ -293,5 +295,6 @@ def _run(cfg: EvalConfig, out: Path, pending, rows: list[dict[str, Any]], show: 
     jobs = (delayed(solve_one)(cfg, str(out), kind, n, s, t, records.get((n, s)) if kind == "learned" else None)
             for (kind, n, s), t in pending)
     for row in tqdm(runner(jobs), total=len(pending), desc=f"solve {cfg.domain}", unit="solve", disable=not show):
+        row = dict(row, schema=SCHEMA)
         append(runs, [row])
         rows.append(row)
