@@ -62,10 +62,10 @@ class PairSamples:
 
 
 def _box_distance(obj: LearnerObject, pose: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Distance from ``points`` ``(T, 3)`` to ``obj``'s oriented bounding box at ``pose`` ``(T, 7)``."""
+    """Distance from ``points`` ``(T, N, 3)`` to ``obj``'s oriented bounding box at ``pose`` ``(T, 7)``."""
     from lamp_pddl.geometry import quat_conjugate, quat_rotate
 
-    local = quat_rotate(quat_conjugate(pose[:, 3:]), points - pose[:, :3])
+    local = quat_rotate(quat_conjugate(pose[:, None, 3:]), points - pose[:, None, :3])
     excess = np.maximum(np.abs(local) - np.asarray(obj.half_extents), 0.0)
     return np.linalg.norm(excess, axis=-1)
 
@@ -92,15 +92,17 @@ def nearest_static_mask(objects: tuple[LearnerObject, ...], table: PairTable, po
         if len(peers) < 2:
             continue
         size = np.array([np.prod(np.asarray(objects[k].half_extents) + 1e-9) for k in peers])
+        others = sorted({pair[1 - side] for pair in table.pairs})  # the nearest peer of each, at once
+        pts = poses[:, others, :3]  # (T, O, 3)
+        if first.marker:
+            d = np.linalg.norm(poses[:, peers, None, :3] - pts[:, None, :, :], axis=-1)
+        else:
+            d = np.stack([_box_distance(objects[q], poses[:, q], pts) for q in peers], axis=1)
+        d = d + 1e-9 * size[None, :, None] / size.max()  # (T, P, O); ties: the smaller piece wins
+        nearest = np.asarray(peers)[np.argmin(d, axis=1)]  # (T, O)
+        column = {o: c for c, o in enumerate(others)}
         for k, pair in enumerate(table.pairs):
-            me, other = pair[side], pair[1 - side]
-            pts = poses[:, other, :3]
-            if first.marker:
-                d = np.linalg.norm(poses[:, peers, :3] - pts[:, None, :], axis=-1)
-            else:
-                d = np.stack([_box_distance(objects[q], poses[:, q], pts) for q in peers], axis=1)
-            d = d + 1e-9 * size[None, :] / size.max()  # ties: the smaller piece wins
-            mask[:, k] &= np.asarray(peers)[np.argmin(d, axis=1)] == me
+            mask[:, k] &= nearest[:, column[pair[1 - side]]] == pair[side]
     return mask
 
 
