@@ -131,3 +131,34 @@ def test_markers_have_no_geometry_and_never_collide():
     assert marked.get_state().held == {"gripper": "can0"}
     assert marked.release("gripper").supporters == ("table",)
     assert not marked.in_collision(), marked.colliding_pairs()
+
+
+def test_the_broad_phase_gives_the_answers_of_checking_every_pair():
+    """Tiago in the 8-can cafe: random drives and arm poses, empty-handed, holding, after a release."""
+    from lamp_pddl.domains import get_domain
+
+    task = get_domain("cafe").test_tasks()["cafe8_s4_l0"]()
+    b = create_backend("pinocchio")
+    b.load(task.scene)
+    b.set_state(task.initial)
+    robot, world = b._need()
+    rng = np.random.default_rng(0)
+    q0 = np.array(task.initial.joints)
+    qs = []
+    for _ in range(300):
+        q = q0.copy()
+        q[:3] = rng.uniform([-1.0, -4.0, -np.pi], [7.0, 4.0, np.pi])
+        q[3:] += rng.normal(0.0, 0.15, q.size - 3)
+        qs.append(np.clip(q, b._lower, b._upper))
+    can = sorted(n for n in task.initial.poses if n.startswith("can"))[0]
+    answers = []
+    for phase in ("empty", "holding", "released"):
+        if phase == "holding":
+            world.attach(can, "gripper", Pose((0.0, 0.0, 0.1)))
+        if phase == "released":
+            world.detach(can, task.initial.poses[can])
+        for moving in (False, True):
+            got = [world.collides(robot.to_pin(q), moving) for q in qs]
+            assert got == [world.collides_pairwise(robot.to_pin(q), moving) for q in qs], (phase, moving)
+            answers.append(sum(got))
+    assert all(0 < n < len(qs) for n in answers)  # both answers occur in every phase
