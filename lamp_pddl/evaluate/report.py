@@ -9,6 +9,7 @@ report after an evaluation and commit what it wrote.
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -77,7 +78,7 @@ def write_report(dirs, out: str | Path, readme: str | Path | None = None) -> lis
     figures = write_figures(rows, out)
     body = ["# lamp_pddl evaluation results", "", overview(results)]
     for _, cfg, rs in results:
-        body += ["", render_summary(rs, cfg).replace("\n# ", "\n## ").replace("# Evaluation", "## Evaluation", 1)]
+        body += ["", re.sub(r"^(#+) ", r"#\1 ", render_summary(rs, cfg), flags=re.M)]  # one level down
     written = [write_atomic(out / "results.md", "\n".join(body)), *figures]
     if readme is not None:
         written.append(update_readme(Path(readme), results, out))

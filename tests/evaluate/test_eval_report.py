@@ -46,7 +46,8 @@ def test_report_replaces_only_the_readme_section(tmp_path):
     assert "| keva | 80 (40) | 3 | 3 | 100% ± 0% | 100% ± 0% | 10.0x (10x) | 10x |" in text
     assert "| packing | 80 (40) | 3 | 3 |" in text and "(docs/results/generalization.png)" in text
     results = (tmp_path / "docs" / "results" / "results.md").read_text()
-    assert "## Evaluation: keva" in results and "## Evaluation: packing" in results
+    assert "\n## Evaluation: keva" in results and "\n## Evaluation: packing" in results
+    assert "\n### Success rate" in results and "\n# Evaluation" not in results
     before = text
     write_report(dirs, tmp_path / "docs" / "results", readme)
     assert readme.read_text() == before
