@@ -61,7 +61,7 @@ def overview(results) -> str:
 
         demos = "-" if top is None else f"{top['demos']}" + (
             f" ({top['successful_demos']:.0f})" if top["successful_demos"] is not None else "")
-        g = f"{gen[-1]['mean']:.1f}x ({gen[-1]['max']:.0f}x)" if gen else "-"
+        g = f"{gen[-1]['mean']:.1f}x ({gen[-1]['max']:.1f}x)" if gen else "-"
         seeds = top["seeds"] if top else (expert["seeds"] if expert else 0)
         tasks = top["tasks"] if top else (expert["tasks"] if expert else 0)
         lines.append(f"| {domain} | {demos} | {seeds} | {tasks} | {pct(top)} | {pct(expert)} | {g} | "

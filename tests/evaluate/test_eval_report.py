@@ -43,7 +43,7 @@ def test_report_replaces_only_the_readme_section(tmp_path):
     assert text.startswith("# Title\n\nintro\n\n" + BEGIN) and text.endswith(END + "\n\n## After\n")
     assert "old table" not in text
     # keva (sorted first): 80 demos solve all three tasks, 10 objects at most, one per demo
-    assert "| keva | 80 (40) | 3 | 3 | 100% ± 0% | 100% ± 0% | 10.0x (10x) | 10x |" in text
+    assert "| keva | 80 (40) | 3 | 3 | 100% ± 0% | 100% ± 0% | 10.0x (10.0x) | 10x |" in text
     assert "| packing | 80 (40) | 3 | 3 |" in text and "(docs/results/generalization.png)" in text
     results = (tmp_path / "docs" / "results" / "results.md").read_text()
     assert "\n## Evaluation: keva" in results and "\n## Evaluation: packing" in results
