@@ -18,7 +18,9 @@ only in the backend's state; they cannot be attached to a gripper.
 
 Two activity masks exist: ``full`` (every pair: validating a whole state) and ``moving`` (only
 pairs with a moving body: what motion planning must re-check, since resting objects cannot
-start colliding with each other while the robot moves).
+start colliding with each other while the robot moves). Yes/no queries under either mask go
+through coal's dynamic AABB tree (a broad phase), so only pairs whose bounding boxes overlap
+reach the narrow phase; ``colliding_pairs`` (diagnostics) checks every active pair.
 """
 from __future__ import annotations
 

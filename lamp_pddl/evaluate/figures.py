@@ -61,7 +61,7 @@ def write_figures(rows: list[dict[str, Any]], out: str | Path) -> list[Path]:
 
 
 def _fig_generalization(plt, domains):
-    fig, ax = plt.subplots(figsize=(1.2 + 1.1 * max(1, len(domains)), 3.2))
+    fig, ax = plt.subplots(figsize=(1.2 + 1.1 * max(1, len(domains)), 3.2), layout="constrained")
     x = np.arange(len(domains))
     means, stds = [], []
     for rows in domains.values():
@@ -85,7 +85,7 @@ def _fig_generalization(plt, domains):
 
 def _fig_success(plt, domains):
     n = max(1, len(domains))
-    fig, axes = plt.subplots(1, n, figsize=(2.8 * n, 2.8), squeeze=False, sharey=True)
+    fig, axes = plt.subplots(1, n, figsize=(3.0 * n, 2.8), squeeze=False, sharey=True, layout="constrained")
     for ax, (name, rows) in zip(axes[0], domains.items()):
         rates = success_rates(rows)
         learned = [s for s in rates if s["model"] == "learned"]
@@ -112,8 +112,10 @@ def _fig_success(plt, domains):
 
 
 def _fig_times(plt, domains):
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
     n = max(1, len(domains))
-    fig, axes = plt.subplots(1, n, figsize=(2.8 * n, 2.8), squeeze=False)
+    fig, axes = plt.subplots(1, n, figsize=(3.0 * n, 2.8), squeeze=False, layout="constrained")
     for ax, (name, rows) in zip(axes[0], domains.items()):
         cells = times_by_objects(rows)
         for model, color in (("learned", "tab:blue"), ("expert", "tab:orange")):
@@ -123,7 +125,11 @@ def _fig_times(plt, domains):
         ax.set_title(name)
         ax.set_xlabel("objects")
         ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(ScalarFormatter())
+        ax.yaxis.set_minor_formatter(NullFormatter())
         if cells:
             ax.legend(loc="upper left", fontsize=7)
+        else:
+            ax.text(0.5, 0.5, "nothing solved", transform=ax.transAxes, ha="center", va="center")
     axes[0][0].set_ylabel("median solve time (s)")
     return fig

@@ -63,3 +63,16 @@ def test_report_needs_the_markers_and_one_directory_per_domain(tmp_path):
         write_report([tmp_path / "out"], tmp_path / "out2")
     with pytest.raises(InputError, match="two directories hold packing"):
         write_report([d, d], tmp_path / "out3")
+
+
+def test_the_readme_section_and_results_md_are_what_the_committed_runs_give(tmp_path):
+    from pathlib import Path
+
+    from lamp_pddl.evaluate.report import load_results, readme_section
+
+    root = Path(__file__).resolve().parents[2]
+    dirs = sorted(p for p in (root / "docs" / "results" / "runs").iterdir() if (p / "runs.jsonl").is_file())
+    assert dirs, "docs/results/runs/ holds the committed evaluation runs"
+    assert readme_section(load_results(dirs), "docs/results") in (root / "README.md").read_text()
+    write_report(dirs, tmp_path)
+    assert (tmp_path / "results.md").read_text() == (root / "docs" / "results" / "results.md").read_text()
