@@ -140,8 +140,9 @@ class CollisionWorld:
         # checking every pair, measured on 11000 cafe configurations; 5x faster with 20 cans).
         # The managers read the geometry model and data by reference, so re-parenting a held
         # object and the activity masks need no rebuild.
-        self._broadphase = {cd is self.moving: pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
-            self.model, self.gmodel, cd) for cd in (self.full, self.moving)}
+        manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager
+        self._broadphase = {False: manager(self.model, self.gmodel, self.full),  # keyed by moving_only
+                            True: manager(self.model, self.gmodel, self.moving)}
 
     # --------------------------------------------------------------------- masks
     def _disable_mounting_contacts(self, q_home: np.ndarray) -> None:

@@ -22,9 +22,10 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     from lamp_pddl.evaluate.summary import success_rates
 
     tasks = None if args.tasks == "all" else tuple(t for t in args.tasks.split(",") if t)
-    cfg = EvalConfig(args.domain, _counts(args.demos, "--demos"), args.seeds, tasks, args.pool, args.pool_size,
-                     args.pool_seed, args.timeout, args.k, args.topk, args.planner, args.backend,
-                     not args.no_expert, args.jobs)
+    cfg = EvalConfig(args.domain, demos=_counts(args.demos, "--demos"), seeds=args.seeds, tasks=tasks,
+                     pool=args.pool, pool_size=args.pool_size, pool_seed=args.pool_seed, timeout=args.timeout,
+                     k=args.k, topk=args.topk, engine=args.planner, backend=args.backend,
+                     expert=not args.no_expert, jobs=args.jobs)
     rows = evaluate(cfg, args.output, quiet=args.quiet)
     rates = success_rates(rows)
     if args.json:
