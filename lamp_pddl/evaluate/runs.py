@@ -47,9 +47,9 @@ FIXED = ("domain", "pool", "pool_size", "pool_seed", "timeout", "k", "topk", "en
 
 def count_objects(task) -> int:
     """The objects a task is about: its movable bodies except goal markers (as the solver counts)."""
-    from lamp_pddl.shapes import is_marker
+    from lamp_pddl.task import physical_objects
 
-    return sum(1 for m in task.scene.movable if not is_marker(m.shape))
+    return len(physical_objects(task.scene))
 
 
 @dataclass(frozen=True)

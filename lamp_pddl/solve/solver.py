@@ -28,6 +28,7 @@ from lamp_pddl.solve.refine import RefineConfig, Refiner
 from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.relaxation import relax, relaxation_order
 from lamp_pddl.solve.repair import describe, resets_for, with_resets
+from lamp_pddl.task import physical_objects
 
 
 @dataclass(frozen=True)
@@ -110,7 +111,7 @@ class Solver:
         backend = BACKENDS.get(self.backend_name)()
         backend.load(task.scene)
         backend.set_state(task.initial)
-        n_objects = len([m for m in task.scene.movable if type(m.shape).__name__ != "Marker"])
+        n_objects = len(physical_objects(task.scene))
         view, domain, problem, unreachable = task_problem(self.model, task, backend, cfg.seed)
         times["abstraction"] = time.monotonic() - t0
         result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem,
