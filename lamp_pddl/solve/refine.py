@@ -14,16 +14,19 @@ For each plan step (paper App. F, STAMP-style):
   (the paper's free-volume idea), so a box is filled from its sides, not its centre;
 * a step that only *leaves* regions (adds ``_0`` relations) moves the gripper to sampled nearby
   poses, lifted off the support, until it is out of them;
-* on a mobile robot, an arm move whose targets the arm cannot reach from where the base stands
-  drives the base first, to where whole-body IK (seeded from the learned base-object region)
-  puts it, then moves the arm.
+* on a mobile robot, a drive followed by an arm move tries first the base poses from which the
+  arm reaches that move's targets, and an arm move whose targets the arm cannot reach from
+  where the base stands drives the base first, to where whole-body IK (seeded from the learned
+  base-object region) puts it, then moves the arm (:mod:`lamp_pddl.solve.reach`).
 
 A step is accepted when the learned abstraction of the new state contains the step's add effects
 and none of its delete effects. Each step gets ``samples_per_step`` tries; when they run out the
 refiner backtracks to the previous step's next sample; ``None`` means the plan has no refinement
 within the budget. When a refined step leaves the world where the *rest of the plan* no longer
-applies (the learned effects missed a side effect), refinement stops and reports the
-divergence, so the solver can replan from the abstraction of the real state. A drive must keep
+applies (the learned effects missed a side effect), the step is sampled again up to
+``divergence_retries`` times (another base pose of a whole-body reach may keep it); then
+refinement stops and reports the divergence, so the solver can replan from the abstraction of
+the real state. A drive must keep
 what later steps need from the base; when no base pose does and what it loses lifts to a reset
 of the action (:mod:`lamp_pddl.solve.repair`), the drive is taken and reported for the solver
 to repair the action and replan. Candidate targets come from
@@ -36,11 +39,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lamp_pddl.backend import IKConfig
 from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.reach import MobileReach
 from lamp_pddl.solve.motions import Motions, Segment
 from lamp_pddl.solve.repair import liftable, reset_atoms
 from lamp_pddl.solve.targets import TargetSampler
@@ -64,6 +67,16 @@ class RefineConfig:
     hard query (the refiner has many candidates; a demonstrator has one target)."""
     base_reach_candidates: int = 16
     """Targets an arm move may try with a base drive first, when the arm alone reaches none."""
+    lookahead_candidates: int = 24
+    """Drive poses per try checked for reaching the next arm move (:mod:`~lamp_pddl.solve.reach`)."""
+    lookahead_scan: int = 48
+    lookahead_targets: int = 3
+    """Of the next move's targets (``lookahead_scan`` looked at), how many IK tries per drive pose."""
+    lookahead_restarts: int = 2
+    divergence_retries: int = 2
+    """Fresh tries of a step whose result leaves the rest of the plan inapplicable, before the
+    divergence goes to the solver to replan: where the base stands after a whole-body placement
+    is a sample too, and another one often keeps what later steps need."""
     deadline: float | None = None
     """``time.monotonic()`` after which refinement gives up (set by the solver)."""
     seed: int = 0
@@ -79,7 +92,7 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler, Motions):
+class Refiner(TargetSampler, Motions, MobileReach):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig()):
         self.backend = backend
         self.view = view
@@ -112,6 +125,7 @@ class Refiner(TargetSampler, Motions):
         states = [start]
         segments: list[Segment] = []
         tries = [0] * n
+        diverged = [0] * n
         budget = self.cfg.samples_per_plan_step * n
         later = self._needed_later(plan)
         i = 0
@@ -120,7 +134,7 @@ class Refiner(TargetSampler, Motions):
                 return None
             budget -= 1
             if tries[i] >= self.cfg.samples_per_step:
-                tries[i] = 0
+                tries[i] = diverged[i] = 0
                 if i == 0:
                     return None
                 self.stats.backtracks += 1
@@ -131,17 +145,24 @@ class Refiner(TargetSampler, Motions):
             tries[i] += 1
             self.stats.samples += 1
             seg = self._attempt(plan[i], states[i], later[i],
-                                self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set())
+                                self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set(),
+                                plan[i + 1] if i + 1 < n else None)
             if seg is None:
                 continue
             if i + 1 < n and not self.rest_applicable(plan[i + 1:], seg.states[-1]):
                 # the world moved on differently from the model (driving to one can leaves the
-                # model believing another is still in reach, which a later step relies on):
-                # resampling cannot mend a wrong prediction, so stop here and let the solver
-                # replan from what is really there
+                # model believing another is still in reach, which a later step relies on).
+                # Another sample of the step may not (the base parked elsewhere by a whole-body
+                # placement), so the step is tried again a few times; a drive that showed a
+                # side effect for the solver to repair (``observed``) or a step that keeps
+                # diverging goes to the solver, to replan from what is really there
+                self.stats.fail("next step's preconditions false in the refined state")
+                if self.observed is None and diverged[i] < self.cfg.divergence_retries \
+                        and tries[i] < self.cfg.samples_per_step:
+                    diverged[i] += 1
+                    continue
                 self.divergence = (sum(len(x.states) for x in segments) + len(seg.states), segments + [seg],
                                    seg.states[-1])
-                self.stats.fail("next step's preconditions false in the refined state")
                 return None
             self.observed = None  # what the step lost was not needed after all
             segments.append(seg)
@@ -193,8 +214,10 @@ class Refiner(TargetSampler, Motions):
         return (self._named(step.add_effects) | set(keep)) <= atoms and not (self._named(step.delete_effects) & atoms)
 
     # ------------------------------------------------------------------ one try
-    def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set = frozenset()) -> Segment | None:
-        """One try at ``step``; ``then``: what a release right after it must add (see :meth:`_predicted`)."""
+    def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set = frozenset(),
+                 after=None) -> Segment | None:
+        """One try at ``step``; ``then``: what a release right after it must add (see
+        :meth:`_predicted`); ``after``: the next plan step (a drive looks ahead to it)."""
         self.backend.set_state(state)
         # what the model predicts a drive leaves alone and a later step needs must survive it (a
         # drive to the table that loses the can from reach would break the pick after it). Only
@@ -204,9 +227,10 @@ class Refiner(TargetSampler, Motions):
         held = state.held.get(self.gripper)
         # a whole-body reach drives the base too: it must keep where the base stands relative to
         # other bodies, if a later step relies on it (the glass placed at the dining table, then
-        # released there: the release needs the base still at the table)
-        base_keep = {a for a in keep
-                     if len(a[1]) == 2 and self._is_base(a[1][0]) and a[1][1] not in (self.gripper, held)}
+        # released there: the release needs the base still at the table), and what the model
+        # says is not near the base ("no can in reach", which the next approach relies on)
+        base_keep = {a for a in keep if self._is_base(a[1][0]) and (
+            len(a[1]) == 1 or (len(a[1]) == 2 and a[1][1] not in (self.gripper, held)))}
         try:
             kind, target = self._plan_step(step, state, keep)
             if kind != "drive":
@@ -220,11 +244,9 @@ class Refiner(TargetSampler, Motions):
                 seg = self._snapshot()
             else:
                 seg = None
-                for pose in target:
+                for pose in self._ordered(step, state, target, kind, keep, then, after):
                     if self._out_of_time():
                         return None
-                    if not self._predicted(step, state, pose, kind, keep, then=then if kind == "move" else ()):
-                        continue
                     seg = self._drive(pose) if kind == "drive" else self._move(pose)
                     if seg is not None and self.accepted(step, seg.states[-1], keep):
                         return seg
@@ -237,7 +259,7 @@ class Refiner(TargetSampler, Motions):
                     if seg is not None:
                         return seg
                 if kind == "drive" and keep:
-                    seg = self._drive_losing(step, state, target, keep)
+                    seg = self._drive_losing(step, state, target, keep, after)
                     if seg is not None:
                         return seg
                 self.stats.fail("no sampled pose realised the step")
@@ -285,7 +307,7 @@ class Refiner(TargetSampler, Motions):
             return False
         return (add | checked(keep)) <= atoms and not (dele & atoms)
 
-    def _drive_losing(self, step, state: WorldState, targets: list[Pose], keep: set) -> Segment | None:
+    def _drive_losing(self, step, state: WorldState, targets: list[Pose], keep: set, after=None) -> Segment | None:
         """A drive realising the step's own effects (the paper's acceptance) but losing some of
         ``keep``: taken only when every lost atom lifts to a reset of the action
         (:mod:`lamp_pddl.solve.repair`), recorded in ``observed`` for the solver to repair and
@@ -293,11 +315,9 @@ class Refiner(TargetSampler, Motions):
         bodies = [self._body[o.name] for o in step.objects]
         if self._keep_reachable(step, state, keep):
             return None  # some base pose would do it: the model is not wrong, this try was unlucky
-        for pose in targets:
+        for pose in self._ordered(step, state, targets, "drive", set(), after=after):
             if self._out_of_time():
                 return None
-            if not self._predicted(step, state, pose, "drive"):
-                continue
             seg = self._drive(pose)
             atoms = self.view.abstract(seg.states[-1], seg.links[-1]) if seg is not None else None
             if atoms is not None and self._holds(step, atoms):
@@ -346,49 +366,4 @@ class Refiner(TargetSampler, Motions):
                     self.stats.fail(type(exc).__name__)
             self.backend.set_state(state)
         self.stats.fail("no grasp pose reached")
-        return None
-
-    def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set,
-                         then: set = frozenset(), limit: int | None = None) -> Segment | None:
-        """An arm move the arm cannot reach from where the base stands: whole-body IK chooses a
-        base pose, the base drives there (the arm as it is, as in the demos), then the arm moves.
-
-        A learned placement need not say where the base must be (the demos park at a counter
-        in too many ways for a base-counter region), so the plan may have no drive before it;
-        the rest-of-plan check after the step catches a drive that breaks a later step. With
-        ``keep`` (base relations a later step needs), the base is first tried in those regions.
-        """
-        b = self.backend
-        names = list(b.joint_names)
-        arm_only = tuple(n for n in names if n not in self._base_joints())
-        tried = 0
-        for pose in targets:
-            if tried >= (limit or self.cfg.base_reach_candidates) or self._out_of_time():
-                break
-            if not self._predicted(step, state, pose, "move", keep, base_free=True, then=then):
-                continue
-            tried += 1
-            b.set_state(state)
-            q = None
-            # first the arm alone with the base where it keeps what later steps need (if they
-            # need something of it) or where the demos stood, then the whole body from there
-            stand = self._base_seed(state, pose, step)
-            kept = self._kept_base_seed(state, keep, stand) if keep else None
-            tries = ([(kept, arm_only)] if kept is not None else []) + [(stand, arm_only)]
-            tries.append((tries[0][0], None))
-            for seed, active in tries:
-                try:
-                    q = b.inverse_kinematics(self.gripper, pose, q_seed=seed,
-                                             config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),
-                                                             restarts=self.cfg.ik_restarts, active_joints=active))
-                    break
-                except BackendError as exc:
-                    self.stats.fail(type(exc).__name__)
-            if q is None:
-                continue
-            drive = self._drive_joints(np.array([q[names.index(n)] for n in self._base_joints()]))
-            arm = self._move(pose) if drive is not None else None
-            if arm is not None and self.accepted(step, arm.states[-1], keep):
-                return Segment(drive.states + arm.states, drive.links + arm.links)
-            b.set_state(state)
         return None

@@ -196,7 +196,7 @@ class TargetSampler:
         """Joints with the base at a collision-free pose of ``keep``'s base regions (sampled like
         a drive's targets) nearest the base of ``near`` (where the demos stood for the target),
         or None if ``keep`` names no base region or no sample is free."""
-        regions = [(a, b, self._region_atom(name, a, b)) for name, (a, b) in sorted(keep)]
+        regions = [(a, b, self._region_atom(name, a, b)) for name, (a, b) in sorted(x for x in keep if len(x[1]) == 2)]
         poses = _interleave([self._base_targets(a, b, r, state) for a, b, r in regions if r is not None])
         names = list(self.backend.joint_names)
         index = [names.index(n) for n in self._base_joints()]

@@ -55,3 +55,34 @@ REACH_EXPERT = {
 """,
     "expert.yaml": EXPERT_HEADER + BASE_CAN_IN_REACH,
 }
+
+
+LOOKAHEAD_EXPERT = {
+    "domain.pddl": """(define (domain cafe_lookahead)
+ (:requirements :strips :typing)
+ (:types base gripper table can)
+ (:predicates (base_table_0 ?b - base ?t - table) (base_table_1 ?b - base ?t - table)
+  (gripper_can_0 ?g - gripper ?c - can) (gripper_can_1 ?g - gripper ?c - can))
+ ; drive to any side of a table (the region says nothing of the can on it)
+ (:action drive
+  :parameters (?b - base ?t - table)
+  :precondition (and (base_table_0 ?b ?t))
+  :effect (and (base_table_1 ?b ?t) (not (base_table_0 ?b ?t))))
+ ; the open hand around a can
+ (:action approach
+  :parameters (?g - gripper ?c - can)
+  :precondition (and (gripper_can_0 ?g ?c))
+  :effect (and (gripper_can_1 ?g ?c) (not (gripper_can_0 ?g ?c)))))
+""",
+    "expert.yaml": EXPERT_HEADER + """  base_table_1:
+    meaning: the base faces a side of the table, 0.8-1.3 m from its centre, anywhere along it
+    position: {low: [0.80, -0.45, 0.30], high: [1.30, 0.45, 0.33]}
+    tolerance: 0.3
+  gripper_can_1:
+    meaning: the open hand around the can at a side grasp
+    grasp: none
+    position: {low: [0.025, 0.058, 0.025], high: [0.035, 0.068, 0.035]}
+    orientation: [0.0, -0.70710678, 0.0, 0.70710678]
+    tolerance: 0.15
+""",
+}

@@ -118,3 +118,31 @@ def test_a_placement_followed_by_a_release_must_leave_the_hand_where_the_release
     assert refiner._release_adds(plan[4], holding) == refiner._named(plan[4].add_effects)
     assert refiner._release_adds(plan[3], holding) == set()  # the place is no release
     assert refiner._release_adds(plan[4], s) == set()  # nothing held
+
+
+def test_a_step_whose_result_breaks_the_rest_of_the_plan_is_sampled_again_before_it_is_reported():
+    # "compare" needs both cans in reach at once (2.7 m apart, no base pose does it): every
+    # drive to can1 diverges, so the drive is tried 1 + divergence_retries times, then reported
+    import tempfile
+    from pathlib import Path
+
+    from lamp_pddl.solve.refine import RefineConfig
+    from hand_models import REACH_EXPERT, load_hand_model
+
+    model = load_hand_model(Path(tempfile.mkdtemp()), REACH_EXPERT)
+    task = get_domain("cafe").test_task(2, 2, 0)
+    b = create_backend()
+    b.load(task.scene)
+    b.set_state(task.initial)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    domain, problem = view.problem("t", view.abstract(task.initial, links), frozenset())
+    objs = {o.name: o for o in problem.all_objects}
+    plan = [domain.operator_named("drive").ground([objs["base1"], objs["can1"]], domain.types),
+            domain.operator_named("compare").ground([objs["base1"], objs["can1"], objs["can2"]], domain.types)]
+    why = "next step's preconditions false in the refined state"
+    for retries in (0, 2):
+        refiner = Refiner(b, view, RefineConfig(divergence_retries=retries))
+        assert refiner.refine(plan, task.initial) is None
+        assert refiner.stats.failures[why] == 1 + retries
+        assert refiner.divergence is not None and len(refiner.divergence[1]) == 1 and refiner.observed is None

@@ -1,0 +1,162 @@
+"""Where a mobile base should stand: drives that look ahead to the next arm move, and
+whole-body reaches that keep what later steps need from the base.
+
+A learned drive ("the base at the dining table") says nothing about *where* along the table the
+base stops; the demos drove to where the next placement was in reach, but that is the next
+action's business, and a base parked at the table's other end makes every following placement
+fail (or need a whole-body reach that loses "at the table", which a later release relies on).
+So a drive followed by an arm move tries first the base poses from which arm-only IK reaches one
+of the move's own sampled targets that would give the move its effects with the base there. The
+check is a few short IK solves per candidate, with no motion planning; a drive with no reaching
+candidate falls back to the others, in their order.
+
+An arm move the arm cannot reach from where the base stands is a whole-body reach; where IK puts
+the base is checked on the abstraction before any motion is planned.
+
+Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses its backend, cfg, rng, stats, gripper,
+``_plan_step``, ``_predicted``, ``_with_base``, ``_base_seed``, ``_kept_base_seed``, ``_move``,
+``_drive_joints``, ``accepted``, ``_holds``, ``_links`` and ``_base_joints``).
+"""
+from __future__ import annotations
+
+from typing import Iterator
+
+import numpy as np
+
+from lamp_pddl.backend import IKConfig
+from lamp_pddl.errors import BackendError
+from lamp_pddl.geometry import Pose
+from lamp_pddl.scene import WorldState
+from lamp_pddl.solve.motions import Segment
+
+
+class MobileReach:
+    def _ordered(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set, then=(),
+                 after=None) -> Iterator[Pose]:
+        """``targets`` whose predicted effects hold, reaching drive poses first (see module doc)."""
+        if kind != "drive" or after is None or not self._base_joints():
+            for pose in targets:
+                if self._predicted(step, state, pose, kind, keep, then=then if kind == "move" else ()):
+                    yield pose
+            return
+        deferred: list[Pose] = []
+        checked = 0
+        ahead = self._next_targets(after, state)
+        for pose in targets:
+            if not self._predicted(step, state, pose, kind, keep):
+                continue
+            if checked >= self.cfg.lookahead_candidates:
+                yield pose
+                continue
+            checked += 1
+            if self._reaches_next(after, state, pose, ahead):
+                yield pose
+            else:
+                deferred.append(pose)
+        yield from deferred
+
+    def _next_targets(self, after, state: WorldState) -> list[Pose] | None:
+        """``after``'s targets worth reaching: of up to ``lookahead_scan`` of them, spread over
+        its candidate list (one sample's spins come together), those whose predicted effects
+        hold but for the base's relations; None when ``after`` is no arm move. Placements
+        relative to bodies that stay put do not depend on where the base stands."""
+        kind, targets = self._plan_step(after, state)
+        if kind != "move":
+            return None
+        spread = targets[:: max(1, len(targets) // self.cfg.lookahead_scan)][: self.cfg.lookahead_scan]
+        # those giving the move its effects wherever the base stands (checked once; the
+        # relations of the base are checked per drive pose, on these few)
+        return [t for t in spread if self._predicted(after, state, t, "move", base_free=True)]
+
+    def _state_with_base(self, state: WorldState, pose: Pose) -> WorldState:
+        """``state`` with the base at ``pose``, the arm as it is and the held object carried."""
+        q = self._with_base(state.joints, pose)
+        held = state.held.get(self.gripper)
+        poses = dict(state.poses)
+        if held:
+            links = self.backend.forward_kinematics(q)
+            poses[held] = links[self.gripper] @ (self._links(state)[self.gripper].inverse() @ poses[held])
+        return WorldState(poses, tuple(float(v) for v in q), state.held)
+
+    def _reaches_next(self, after, state: WorldState, pose: Pose, ahead: list[Pose] | None) -> bool:
+        """Does arm-only IK from the base at ``pose`` reach one of ``ahead`` (``after``'s targets)
+        that would give ``after`` its effects? True when there is nothing to look ahead to."""
+        if not ahead:
+            return True
+        there = self._state_with_base(state, pose)
+        b = self.backend
+        arm = tuple(b.arm_joints)
+        q0 = np.array(there.joints)
+        if b.config_collides(q0):
+            return False  # the drive itself would fail there
+        # only targets that would give the move its effects with the base here: a target
+        # relative to the base (the held can carried in front of it) is reached from anywhere
+        reachable = [t for t in ahead if self._predicted(after, there, t, "move")]
+        for target in reachable[: self.cfg.lookahead_targets]:
+            try:
+                b.inverse_kinematics(self.gripper, target, q_seed=q0,
+                                     config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),
+                                                     restarts=self.cfg.lookahead_restarts, active_joints=arm))
+                return True
+            except BackendError:
+                continue
+        return False
+
+    def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set,
+                         then: set = frozenset(), limit: int | None = None) -> Segment | None:
+        """An arm move the arm cannot reach from where the base stands: whole-body IK chooses a
+        base pose, the base drives there (the arm as it is, as in the demos), then the arm moves.
+
+        A learned placement need not say where the base must be (the demos park at a counter
+        in too many ways for a base-counter region), so the plan may have no drive before it;
+        the rest-of-plan check after the step catches a drive that breaks a later step. With
+        ``keep`` (base relations a later step needs), the base is first tried in those regions.
+        """
+        b = self.backend
+        names = list(b.joint_names)
+        arm_only = tuple(n for n in names if n not in self._base_joints())
+        tried = 0
+        for pose in targets:
+            if tried >= (limit or self.cfg.base_reach_candidates) or self._out_of_time():
+                break
+            if not self._predicted(step, state, pose, "move", keep, base_free=True, then=then):
+                continue
+            tried += 1
+            b.set_state(state)
+            q = None
+            # first the arm alone with the base where it keeps what later steps need (if they
+            # need something of it) or where the demos stood, then the whole body from there
+            stand = self._base_seed(state, pose, step)
+            kept = self._kept_base_seed(state, keep, stand) if keep else None
+            tries = ([(kept, arm_only)] if kept is not None else []) + [(stand, arm_only)]
+            tries.append((tries[0][0], None))
+            for seed, active in tries:
+                try:
+                    q = b.inverse_kinematics(self.gripper, pose, q_seed=seed,
+                                             config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),
+                                                             restarts=self.cfg.ik_restarts, active_joints=active))
+                    break
+                except BackendError as exc:
+                    self.stats.fail(type(exc).__name__)
+            if q is None:
+                continue
+            if not self._whole_body_holds(step, state, q, keep):
+                self.stats.fail("whole-body pose loses what later steps need")
+                continue
+            drive = self._drive_joints(np.array([q[names.index(n)] for n in self._base_joints()]))
+            arm = self._move(pose) if drive is not None else None
+            if arm is not None and self.accepted(step, arm.states[-1], keep):
+                return Segment(drive.states + arm.states, drive.links + arm.links)
+            b.set_state(state)
+        return None
+
+    def _whole_body_holds(self, step, state: WorldState, q: np.ndarray, keep: set) -> bool:
+        """Would the step's effects and ``keep`` hold with the robot at ``q`` (the held object
+        carried along)? Checked on the abstraction alone, before any motion is planned: where
+        whole-body IK puts the base decides base relations the placement itself cannot."""
+        links = self.backend.forward_kinematics(np.asarray(q, float))
+        held = state.held.get(self.gripper)
+        poses = dict(state.poses)
+        if held:
+            poses[held] = links[self.gripper] @ (self._links(state)[self.gripper].inverse() @ poses[held])
+        return self._holds(step, self.view.abstract(WorldState(poses, tuple(q), state.held), links), keep)
