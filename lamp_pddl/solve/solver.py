@@ -7,9 +7,10 @@ it returns a :class:`SolveResult` whose ``status`` is ``solved``, ``unsolvable``
 ``refinement_failed``, with the metrics as data.
 
 **Predicate-abstraction relaxation** (paper App. F, :mod:`lamp_pddl.solve.relaxation`): when the
-learned model admits no plan, precondition atoms are dropped predicate by predicate, least
-supported by the demonstrations first, and the relaxed model is planned again; refinement
-rejects what is geometrically infeasible.
+learned model admits no plan (or none within ``plan_share`` of the remaining time, while a
+relaxation step remains), precondition atoms are dropped -- the free relations first, then
+predicate by predicate, least supported by the demonstrations first -- and the relaxed model is
+planned again; refinement rejects what is geometrically infeasible.
 """
 from __future__ import annotations
 
@@ -23,7 +24,9 @@ from lamp_pddl.dataset import Trajectory
 from lamp_pddl.registry import BACKENDS
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
+from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.solve.planners import PlannerTimeout
+from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.relaxation import relax, relaxation_order
@@ -37,6 +40,10 @@ class SolveConfig:
     timeout: float = 120.0
     seed: int = 0
     max_relaxations: int = 6
+    plan_share: float = 0.25
+    """While a relaxation step remains, the planner gets this share of the remaining time to
+    find a first plan; none by then counts as no plan, and the model is relaxed further (a
+    learned model's dead ends can keep Fast Downward searching for the whole timeout)."""
     max_replans: int = 24
     replan_k: int = 3
     min_plan_share: float = 0.25
@@ -62,6 +69,8 @@ class SolveResult:
     detail: str = ""
     dropped_goals: tuple[str, ...] = ()
     """Goal relations no learned action can add (and not true initially): left to the geometric check."""
+    unrealizable: tuple[str, ...] = ()
+    """Operators no robot motion can carry out, left out of planning (:mod:`lamp_pddl.solve.realizable`)."""
     repairs: dict[str, frozenset] = field(default_factory=dict)
     """Operator name -> the resets refinement showed it has (:mod:`lamp_pddl.solve.repair`)."""
 
@@ -75,6 +84,7 @@ class SolveResult:
                 "plans_tried": self.plans_tried, "replans": self.replans, "samples": self.samples,
                 "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
+                "unrealizable_actions": list(self.unrealizable),
                 "repairs": sorted(describe(op, r) for op, rs in self.repairs.items() for r in rs),
                 "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
                 "detail": self.detail}
@@ -116,18 +126,36 @@ class Solver:
         times["abstraction"] = time.monotonic() - t0
         result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem,
                              dropped_goals=tuple(f"({p} {' '.join(args)})" for p, args in unreachable))
+        robot_types = {o.type for o in view.objects if o.role == ROBOT}
+        domain, result.unrealizable = drop_unrealizable(domain, robot_types, holding_relations(self.model))
         refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
                                                           "seed": cfg.seed}))
         order = relaxation_order(self.model, domain)
+        steps = 0
         dropped: list[str] = []
         while True:
             planning_domain = with_resets(relax(domain, set(dropped)) if dropped else domain, result.repairs)
             found_any = False
             repairs_before = result.n_repairs
+            bound = _rebind(problem, planning_domain)
+            first = None
+            if steps < min(cfg.max_relaxations, len(order)):
+                # a relaxation step remains: a first plan within a share of the time, or relax
+                t = time.monotonic()
+                first = self._first_plan(planning_domain, bound, max(1.0, (deadline - t) * cfg.plan_share), result)
+                times["task_planning"] += time.monotonic() - t
+                if first is not None:
+                    result.detail = ""  # a slower level's "no plan within ..." is history now
+                else:
+                    if time.monotonic() > deadline:
+                        return self._end(result, "timeout", dropped, t0, refiner)
+                    dropped += order[steps]
+                    steps += 1
+                    continue
             t = time.monotonic()
             try:
-                bound = _rebind(problem, planning_domain)
-                for plan in self.planner.plans(planning_domain, bound, cfg.k, max(1.0, deadline - time.monotonic())):
+                for plan in _after(first, self.planner.plans(planning_domain, bound, cfg.k,
+                                                             max(1.0, deadline - time.monotonic()))):
                     # two plans may need the same steps; refining the same steps again still
                     # draws fresh samples, so a repeat is tried like any other plan
                     plan = reduce_plan(plan, bound.init, bound.goal)
@@ -160,10 +188,24 @@ class Solver:
                 continue  # plan again with the repaired actions, at the same relaxation
             if found_any:
                 return self._end(result, "refinement_failed", dropped, t0, refiner)
-            if len(dropped) >= min(cfg.max_relaxations, len(order)) or time.monotonic() > deadline:
+            if steps >= min(cfg.max_relaxations, len(order)) or time.monotonic() > deadline:
                 return self._end(result, "unsolvable" if time.monotonic() <= deadline else "timeout", dropped, t0,
                                  refiner)
-            dropped.append(order[len(dropped)])
+            dropped += order[steps]
+            steps += 1
+
+    def _first_plan(self, domain, problem, timeout: float, result: SolveResult):
+        """The planner's first plan within ``timeout``, or None (none exists, or none in time)."""
+        plans = self.planner.plans(domain, problem, 1, timeout)
+        try:
+            return next(iter(plans), None)
+        except PlannerTimeout as exc:
+            result.detail = str(exc)
+            return None
+        finally:
+            close = getattr(plans, "close", None)
+            if close is not None:
+                close()
 
     def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
         """Refine ``plan`` from ``start``; where the refined world leaves the model's prediction,
@@ -245,6 +287,19 @@ class _Context:
     backend: Any
     stall: float | None = None
     """Seconds a refinement may go without reaching a new step (see :meth:`Refiner.refine`)."""
+
+
+def _after(first, plans):
+    """``first`` (if any), then ``plans`` without a leading repeat of it: the generator plans
+    again from scratch, and its first plan is usually the one already tried."""
+    if first is None:
+        yield from plans
+        return
+    yield first
+    for i, plan in enumerate(plans):
+        if i == 0 and [op.pddl() for op in plan] == [op.pddl() for op in first]:
+            continue
+        yield plan
 
 
 def _rebind_init(problem, domain, init):

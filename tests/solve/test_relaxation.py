@@ -17,8 +17,13 @@ PROBLEM = Problem("p", DOMAIN, (G1, C1), {FREE(G1)}, {HOLD(G1, C1)})  # NEAR nev
 MODEL = SimpleNamespace(relation_support=lambda: {"gripper_can_1": 0.2, "gripper_can_2": 0.9})
 
 
-def test_least_supported_relation_first_and_free_relations_last():
-    assert relaxation_order(MODEL, DOMAIN) == ["gripper_can_1", "free_gripper_can_2"]
+def test_free_relations_first_all_at_once_then_the_least_supported_relation():
+    assert relaxation_order(MODEL, DOMAIN) == [("free_gripper_can_2",), ("gripper_can_1",)]
+    more = Predicate("free_gripper_can_1", (G,))
+    pick = LiftedOperator("a1", (g, c), {NEAR(g, c), FREE(g), more(g), HOLD(g, c)}, {HOLD(g, c)}, {FREE(g)})
+    domain = Domain("d", (G, C), (NEAR, HOLD, FREE, more), (pick,))
+    assert relaxation_order(MODEL, domain) == [("free_gripper_can_1", "free_gripper_can_2"), ("gripper_can_1",),
+                                               ("gripper_can_2",)]
 
 
 def test_dropping_the_first_predicate_makes_the_problem_solvable():

@@ -67,3 +67,33 @@ def test_five_cans_into_the_four_can_box_give_up_within_the_timeout(model_dir, t
     assert r.status in ("unsolvable", "refinement_failed")
     assert r.status != "solved" and not (tmp_path / "out" / "trajectory.npz").exists()
     assert _downward_processes() == before
+
+
+def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_skipped():
+    # the planner's first plan is probed within a share of the time while a relaxation step
+    # remains; a timeout there means "relax", not "give up" (a fake generator: no planner needed)
+    from types import SimpleNamespace
+
+    from lamp_pddl.solve.planners import PlannerTimeout
+    from lamp_pddl.solve.solver import SolveResult, Solver, _after
+
+    closed = []
+
+    class Slow:
+        name = "slow"
+
+        def plans(self, domain, problem, k, timeout):
+            try:
+                raise PlannerTimeout(f"no plan within {timeout:.0f} s")
+                yield  # a generator, like every plan generator
+            finally:
+                closed.append(timeout)
+
+    result = SolveResult("unsolvable", 1)
+    assert Solver(None, Slow())._first_plan(None, None, 7.0, result) is None
+    assert result.detail == "no plan within 7 s" and closed == [7.0]
+    step = lambda name: SimpleNamespace(pddl=lambda: f"({name})")  # noqa: E731
+    first = [step("a"), step("b")]
+    again, other = [step("a"), step("b")], [step("c")]
+    assert list(_after(first, iter([again, other, again]))) == [first, other, again]
+    assert list(_after(None, iter([again, other]))) == [again, other]
