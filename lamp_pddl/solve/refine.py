@@ -43,8 +43,8 @@ from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
-from lamp_pddl.solve.reach import MobileReach
 from lamp_pddl.solve.motions import Motions, Segment
+from lamp_pddl.solve.reach import MobileReach
 from lamp_pddl.solve.repair import liftable, reset_atoms
 from lamp_pddl.solve.targets import TargetSampler
 

@@ -21,10 +21,10 @@ from typing import Any
 import numpy as np
 
 from lamp_pddl.dataset import Trajectory
+from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.registry import BACKENDS
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
-from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
@@ -154,8 +154,8 @@ class Solver:
                     continue
             t = time.monotonic()
             try:
-                for plan in _after(first, self.planner.plans(planning_domain, bound, cfg.k,
-                                                             max(1.0, deadline - time.monotonic()))):
+                for plan in _after(first, lambda: self.planner.plans(planning_domain, bound, cfg.k,
+                                                                     max(1.0, deadline - time.monotonic()))):
                     # two plans may need the same steps; refining the same steps again still
                     # draws fresh samples, so a repeat is tried like any other plan
                     plan = reduce_plan(plan, bound.init, bound.goal)
@@ -290,13 +290,15 @@ class _Context:
 
 
 def _after(first, plans):
-    """``first`` (if any), then ``plans`` without a leading repeat of it: the generator plans
-    again from scratch, and its first plan is usually the one already tried."""
+    """``first`` (if any), then the plans of ``plans()`` without a leading repeat of it: the
+    generator plans again from scratch, and its first plan is usually the one already tried.
+    ``plans`` is called only when its plans are wanted, after ``first`` was refined, so that its
+    time limit is what remains then (not what remained before that refinement)."""
     if first is None:
-        yield from plans
+        yield from plans()
         return
     yield first
-    for i, plan in enumerate(plans):
+    for i, plan in enumerate(plans()):
         if i == 0 and [op.pddl() for op in plan] == [op.pddl() for op in first]:
             continue
         yield plan

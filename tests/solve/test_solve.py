@@ -95,5 +95,15 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
     step = lambda name: SimpleNamespace(pddl=lambda: f"({name})")  # noqa: E731
     first = [step("a"), step("b")]
     again, other = [step("a"), step("b")], [step("c")]
-    assert list(_after(first, iter([again, other, again]))) == [first, other, again]
-    assert list(_after(None, iter([again, other]))) == [again, other]
+    asked = []
+
+    def later(plans):
+        def start():
+            asked.append(len(asked))
+            return iter(plans)
+        return start
+
+    stream = _after(first, later([again, other, again]))
+    assert next(stream) is first and asked == []  # the generator starts only when needed
+    assert list(stream) == [other, again] and asked == [0]
+    assert list(_after(None, later([again, other]))) == [again, other]
