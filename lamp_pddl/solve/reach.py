@@ -70,13 +70,17 @@ class MobileReach:
 
     def _state_with_base(self, state: WorldState, pose: Pose) -> WorldState:
         """``state`` with the base at ``pose``, the arm as it is and the held object carried."""
-        q = self._with_base(state.joints, pose)
+        return self._at_joints(state, self._with_base(state.joints, pose))[0]
+
+    def _at_joints(self, state: WorldState, q: np.ndarray) -> tuple[WorldState, dict[str, Pose]]:
+        """``state`` with the robot at ``q`` and the held object carried (keeping its grasp), and
+        the robot's links there."""
+        links = self.backend.forward_kinematics(np.asarray(q, float))
         held = state.held.get(self.gripper)
         poses = dict(state.poses)
         if held:
-            links = self.backend.forward_kinematics(q)
             poses[held] = links[self.gripper] @ (self._links(state)[self.gripper].inverse() @ poses[held])
-        return WorldState(poses, tuple(float(v) for v in q), state.held)
+        return WorldState(poses, tuple(float(v) for v in q), state.held), links
 
     def _reaches_next(self, after, state: WorldState, pose: Pose, ahead: list[Pose] | None) -> bool:
         """Does arm-only IK from the base at ``pose`` reach one of ``ahead`` (``after``'s targets)
@@ -154,9 +158,5 @@ class MobileReach:
         """Would the step's effects and ``keep`` hold with the robot at ``q`` (the held object
         carried along)? Checked on the abstraction alone, before any motion is planned: where
         whole-body IK puts the base decides base relations the placement itself cannot."""
-        links = self.backend.forward_kinematics(np.asarray(q, float))
-        held = state.held.get(self.gripper)
-        poses = dict(state.poses)
-        if held:
-            poses[held] = links[self.gripper] @ (self._links(state)[self.gripper].inverse() @ poses[held])
-        return self._holds(step, self.view.abstract(WorldState(poses, tuple(q), state.held), links), keep)
+        there, links = self._at_joints(state, q)
+        return self._holds(step, self.view.abstract(there, links), keep)

@@ -18,6 +18,26 @@ def load_hand_model(folder, files: dict):
     return load_expert(folder)
 
 
+def cafe_two_cans(folder, files: dict):
+    """The Cafe test scene with can1 and can2 on tables across the aisle, under the hand model
+    ``files``: ``(backend at the initial state, view, task, domain, problem)``."""
+    import numpy as np
+
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.registry import create_backend
+    from lamp_pddl.solve.abstraction import TaskView
+
+    model = load_hand_model(folder, files)
+    task = get_domain("cafe").test_task(2, 2, 0)
+    b = create_backend()
+    b.load(task.scene)
+    b.set_state(task.initial)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    domain, problem = view.problem("t", view.abstract(task.initial, links), frozenset())
+    return b, view, task, domain, problem
+
+
 CAFE_EXPERT = {
     "domain.pddl": """(define (domain cafe_place)
  (:requirements :strips :typing)

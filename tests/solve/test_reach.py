@@ -2,24 +2,15 @@
 import numpy as np
 import pytest
 
-from lamp_pddl.domains import get_domain
-from lamp_pddl.registry import create_backend
-from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 
-from hand_models import LOOKAHEAD_EXPERT, load_hand_model  # noqa: E402
+from hand_models import LOOKAHEAD_EXPERT, cafe_two_cans  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def table_then_can(tmp_path_factory):
-    model = load_hand_model(tmp_path_factory.mktemp("lookahead"), LOOKAHEAD_EXPERT)
-    task = get_domain("cafe").test_task(2, 2, 0)  # can1 near the far edge of table2
-    b = create_backend()
-    b.load(task.scene)
-    b.set_state(task.initial)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    links = b.forward_kinematics(np.array(task.initial.joints))
-    domain, problem = view.problem("t", view.abstract(task.initial, links), frozenset())
+    # can1 near the far edge of table2
+    b, view, task, domain, problem = cafe_two_cans(tmp_path_factory.mktemp("lookahead"), LOOKAHEAD_EXPERT)
     objs = {o.name: o for o in problem.all_objects}
 
     def step(name, *args):

@@ -127,16 +127,9 @@ def test_a_step_whose_result_breaks_the_rest_of_the_plan_is_sampled_again_before
     from pathlib import Path
 
     from lamp_pddl.solve.refine import RefineConfig
-    from hand_models import REACH_EXPERT, load_hand_model
+    from hand_models import REACH_EXPERT, cafe_two_cans
 
-    model = load_hand_model(Path(tempfile.mkdtemp()), REACH_EXPERT)
-    task = get_domain("cafe").test_task(2, 2, 0)
-    b = create_backend()
-    b.load(task.scene)
-    b.set_state(task.initial)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    links = b.forward_kinematics(np.array(task.initial.joints))
-    domain, problem = view.problem("t", view.abstract(task.initial, links), frozenset())
+    b, view, task, domain, problem = cafe_two_cans(Path(tempfile.mkdtemp()), REACH_EXPERT)
     objs = {o.name: o for o in problem.all_objects}
     plan = [domain.operator_named("drive").ground([objs["base1"], objs["can1"]], domain.types),
             domain.operator_named("compare").ground([objs["base1"], objs["can1"], objs["can2"]], domain.types)]

@@ -2,16 +2,13 @@
 import numpy as np
 import pytest
 
-from lamp_pddl.domains import get_domain
 from lamp_pddl.pddl.structs import Problem
-from lamp_pddl.registry import create_backend
-from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.planners import OneshotPlanner
 from lamp_pddl.solve.refine import Refiner
 from lamp_pddl.solve.repair import describe, liftable, resets_for, with_resets
 from lamp_pddl.solve.relaxation import relax
 
-from hand_models import REACH_EXPERT, load_hand_model  # noqa: E402
+from hand_models import REACH_EXPERT, cafe_two_cans  # noqa: E402
 
 
 def test_liftable_needs_one_step_object_and_a_region_relation():
@@ -29,16 +26,7 @@ def test_liftable_needs_one_step_object_and_a_region_relation():
 
 @pytest.fixture(scope="module")
 def reach(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("reach")
-    model = load_hand_model(folder, REACH_EXPERT)
-    task = get_domain("cafe").test_task(2, 2, 0)  # can1 and can2 on tables across the aisle
-    b = create_backend()
-    b.load(task.scene)
-    b.set_state(task.initial)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    links = b.forward_kinematics(np.array(task.initial.joints))
-    domain, problem = view.problem("t", view.abstract(task.initial, links), frozenset())
-    return b, view, task, domain, problem
+    return cafe_two_cans(tmp_path_factory.mktemp("reach"), REACH_EXPERT)
 
 
 def test_a_drive_that_loses_a_needed_can_is_taken_reported_and_lifted(reach):
