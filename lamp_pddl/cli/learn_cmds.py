@@ -18,7 +18,7 @@ def _cmd_learn(args: argparse.Namespace) -> int:
                          "give a fraction above 0.5 (1.0 = the paper's intersection)")
     cfg = LearnConfig(seed=args.seed, max_demos=args.max_demos,
                       actions=ActionConfig(precondition_fraction=args.precondition_fraction),
-                      holding_relations=not args.no_holding)
+                      holding_relations=not args.no_holding, empty_relations=not args.no_holding)
     model, stats = learn(args.demos, cfg, quiet=args.quiet)
     out = write_model(model, args.output, render_report(model, stats))
     summary = {"model": str(out), "demos": stats["demos"], "successful": stats["successful"],
@@ -58,7 +58,8 @@ def add_commands(sub) -> None:
                    help="an atom is a precondition if it holds before this fraction of an action's "
                         "demonstrated transitions (default 0.8; 1.0: the paper's intersection)")
     p.add_argument("--no-holding", action="store_true",
-                   help="invent no holding_<gripper>_<type> relations from the recorded grasp (the paper's vocabulary)")
+                   help="invent no holding_<gripper>_<type> or empty_<gripper> relations from the recorded grasp "
+                        "(the paper's vocabulary)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     p.add_argument("--json", action="store_true", help="machine-readable summary")
     p.set_defaults(func=_cmd_learn)

@@ -4,7 +4,9 @@
    ``s' - s`` and deleted atoms ``s - s'``.
 2. **Lifting.** Objects in changed atoms become typed variables ``?<type>_p<k>``; the numbering
    is the one (over permutations within each type) giving the smallest lifted effect, so the
-   same change by different objects lifts identically. Unchanged *context* objects become extra
+   same change by different objects lifts identically; ties (an effect symmetric in two
+   planks) go to the smallest lifted pre-state, robot relations first, so the held plank is the
+   same variable in every transition. Unchanged *context* objects become extra
    parameters ``?<type>_extra_p<k>``: those linked to a changed object by a region relation
    (not a ``_0`` relation) in ``s``, and robot parts linked by any relation (the acting gripper).
    Static bodies are hubs (a table relates to every can on it), so links *from* a changed static
@@ -92,7 +94,32 @@ def _lift(atoms, mapping: dict[str, str]) -> tuple[Atom, ...]:
     return tuple(sorted((p, tuple(mapping[a] for a in args)) for p, args in atoms))
 
 
-def _canonical_changed(add, dele, types: dict[str, str], cfg: ActionConfig) -> dict[str, str]:
+def _pre_signature(before, mapping: dict[str, str], types: dict[str, str], robot: set[str]) -> tuple:
+    """The pre-state as seen from the changed objects, to break ties between numberings.
+
+    Atoms mention a changed object; other arguments are written as their type. Atoms with a
+    robot part (holding, grasp relations) come first, then the other relations, the free
+    ones last: which of two planks was held decides the numbering before any noisy free atom.
+    """
+    atoms = []
+    for p, args in before:
+        if not any(a in mapping for a in args):
+            continue
+        rank = 0 if any(a in robot for a in args) else (2 if p.startswith("free_") else 1)
+        atoms.append((rank, p, tuple(mapping.get(a, "*" + types[a]) for a in args)))
+    return tuple(sorted(atoms))
+
+
+def _canonical_changed(add, dele, types: dict[str, str], cfg: ActionConfig, before=frozenset(),
+                       robot: set[str] = frozenset()) -> dict[str, str]:
+    """The numbering of the changed objects giving the smallest lifted effect.
+
+    Effects symmetric in two objects (two planks side by side) tie; the tie is broken by the
+    lifted pre-state, so the held plank gets the same variable in every transition of the
+    cluster. Broken by name order instead, the held plank is ``plank_p1`` in some transitions
+    and ``plank_p2`` in others, and the intersected preconditions lose "holding" (the learned
+    Keva "stand a leg beside the other" needed no robot and could not be refined).
+    """
     changed = sorted({a for _, args in list(add) + list(dele) for a in args})
     by_type: dict[str, list[str]] = {}
     for o in changed:
@@ -104,7 +131,8 @@ def _canonical_changed(add, dele, types: dict[str, str], cfg: ActionConfig) -> d
         total *= len(o)
     if total > cfg.max_permutations:  # too many same-type objects: fall back to name order
         options = [[tuple(objs)] for _, objs in groups]
-    best, best_key = None, None
+    tied: list[dict[str, str]] = []
+    best_key = None
     for combo in itertools.product(*options):
         mapping = {}
         for (t, _), perm in zip(groups, combo):
@@ -112,15 +140,19 @@ def _canonical_changed(add, dele, types: dict[str, str], cfg: ActionConfig) -> d
                 mapping[o] = f"{t}_p{k}"
         key = (_lift(add, mapping), _lift(dele, mapping))
         if best_key is None or key < best_key:
-            best, best_key = mapping, key
-    return best or {}
+            best_key, tied = key, [mapping]
+        elif key == best_key:
+            tied.append(mapping)
+    if len(tied) > 1:
+        return min(tied, key=lambda mp: _pre_signature(before, mp, types, robot))
+    return tied[0] if tied else {}
 
 
 def lift_transition(tr: Transition, types: dict[str, str], none_preds: set[str], robot: set[str],
                     cfg: ActionConfig, static: frozenset[str] = frozenset()) -> tuple[LiftedKey, tuple[Atom, ...], dict[str, str]]:
     """Lifted (add, delete) key, lifted pre-state and the object -> variable mapping."""
     add, dele = tr.after - tr.before, tr.before - tr.after
-    mapping = _canonical_changed(add, dele, types, cfg)
+    mapping = _canonical_changed(add, dele, types, cfg, tr.before, robot)
     changed = set(mapping)
     links: dict[str, list[str]] = {}
     for p, args in sorted(tr.before):

@@ -4,8 +4,9 @@ A model directory holds::
 
     domain.pddl     the typed PDDL domain, written through unified-planning's PDDLWriter
     model.json      schema, domain name, types, type order, relations (type pair, channel,
-                    threshold, support), free and holding pairs, actions, the learning
-                    configuration (a model without ``holding_pairs`` has none)
+                    threshold, support), free and holding pairs, empty-gripper types,
+                    actions, the learning configuration (a model without ``holding_pairs``
+                    or ``empty_types`` has none of those relations)
     regions.npz     every region's mixture parameters and stored samples (allow_pickle=False)
     report.md       what was invented, in words, and how long each stage took
 
@@ -27,7 +28,7 @@ from lamp_pddl.files import read_mapping
 from lamp_pddl.learn.actions import InventedAction
 from lamp_pddl.learn.objects import LearnerObject
 from lamp_pddl.learn.regions import Region
-from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, free_name, holding_name, relation_name
+from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, empty_name, free_name, holding_name, relation_name
 from lamp_pddl.learn.samples import pair_tables
 
 MODEL_SCHEMA = "lamp_pddl.model/1"
@@ -46,13 +47,15 @@ class LearnedModel:
     config: dict[str, Any]
     holding_pairs: tuple[tuple[str, str], ...] = ()
     """Gripper type pairs with a ``holding_t1_t2`` relation (the recorded grasp channel)."""
+    empty_types: tuple[str, ...] = ()
+    """Gripper types with an ``empty_t`` relation (holds nothing, from the same channel)."""
 
     # ------------------------------------------------------------------ vocabulary
     def vocabulary(self, objects: tuple[LearnerObject, ...], grippers: tuple[str, ...]) -> Vocabulary:
         """The model's relations over the objects of any scene (e.g. a test task)."""
         pvs = [PairVocabulary(t, self.regions[t.types]) for t in pair_tables(objects, grippers)
                if t.types in self.regions]
-        return Vocabulary(objects, tuple(pvs), frozenset(self.holding_pairs))
+        return Vocabulary(objects, tuple(pvs), frozenset(self.holding_pairs), frozenset(self.empty_types))
 
     def predicate_signatures(self) -> list[tuple[str, tuple[str, ...]]]:
         out = []
@@ -61,6 +64,7 @@ class LearnedModel:
         for types in sorted(self.free_pairs):
             out += [(free_name(types, k), (types[0],)) for k in range(1, len(self.regions[types]) + 1)]
         out += [(holding_name(types), types) for types in sorted(self.holding_pairs)]
+        out += [(empty_name(t), (t,)) for t in sorted(self.empty_types)]
         return out
 
     def relation_support(self) -> dict[str, float]:
@@ -104,7 +108,9 @@ class LearnedModel:
         return {"schema": MODEL_SCHEMA, "domain": self.domain_name, "types": list(self.types),
                 "type_order": list(self.type_order), "relations": rels,
                 "free_pairs": [list(p) for p in self.free_pairs],
-                "holding_pairs": [list(p) for p in sorted(self.holding_pairs)], "actions": acts, "config": self.config}
+                "holding_pairs": [list(p) for p in sorted(self.holding_pairs)],
+                **({"empty_types": sorted(self.empty_types)} if self.empty_types else {}),
+                "actions": acts, "config": self.config}
 
     def region_arrays(self) -> dict[str, np.ndarray]:
         out = {}
@@ -175,7 +181,8 @@ def load_model(directory: str | Path) -> LearnedModel:
         return LearnedModel(d["domain"], tuple(d["types"]), tuple(d["type_order"]),
                             {t: tuple(rs) for t, rs in regions.items()}, actions,
                             tuple((p[0], p[1]) for p in d["free_pairs"]), dict(d["config"]),
-                            tuple((p[0], p[1]) for p in d.get("holding_pairs", [])))
+                            tuple((p[0], p[1]) for p in d.get("holding_pairs", [])),
+                            tuple(str(t) for t in d.get("empty_types", [])))
     except (KeyError, TypeError, IndexError, ValueError) as exc:
         raise InputError("", f"malformed model ({type(exc).__name__}: {exc})", "re-run `lamp-pddl learn`",
                          str(path)) from None

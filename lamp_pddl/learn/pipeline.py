@@ -51,6 +51,8 @@ class LearnConfig:
     actions: ActionConfig = field(default_factory=ActionConfig)
     holding_relations: bool = True
     """Invent ``holding_gripper_t`` relations from the recorded grasp channel (see relations)."""
+    empty_relations: bool = True
+    """Invent ``empty_gripper`` ("holds nothing") for the grippers of those relations."""
 
 
 def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True) -> tuple[LearnedModel, dict]:
@@ -100,7 +102,8 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
         pvs.append(PairVocabulary(table, tuple(learn_regions(table.types, a, b, feats, dem, ch, len(good), rcfg))))
     holding = frozenset(t.types for t in tables if t.has_channel and objects[t.pairs[0][1]].role == MOVABLE) \
         if cfg.holding_relations else frozenset()
-    vocab = Vocabulary(objects, tuple(pvs), holding)
+    empty = frozenset(t[0] for t in holding) if cfg.empty_relations else frozenset()
+    vocab = Vocabulary(objects, tuple(pvs), holding, empty)
     t = stage("regions", t)
 
     traces = []
@@ -128,12 +131,13 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
     free_pairs = tuple(pv.table.types for pv in vocab.pairs if objects[pv.table.pairs[0][0]].role != STATIC)
     config = {"seed": cfg.seed, "max_demos": cfg.max_demos,
               "demo_ids": None if cfg.demo_ids is None else sorted(set(cfg.demo_ids)), "min_action_fraction": cfg.min_action_fraction,
-              "holding_relations": cfg.holding_relations,
+              "holding_relations": cfg.holding_relations, "empty_relations": cfg.empty_relations,
               "rest": asdict(cfg.rest), "regions": asdict(rcfg), "actions": asdict(acfg),
               "dataset": {"domain": m.domain, "robot": m.robot, "generator": m.generator, "seed": m.seed,
                           "demos": len(demos), "successful": len(good)}}
     model = LearnedModel(m.domain, types, type_order(objects), {pv.table.types: pv.regions for pv in vocab.pairs},
-                         tuple(actions), free_pairs, config, tuple(pv.table.types for pv in vocab.holding))
+                         tuple(actions), free_pairs, config, tuple(pv.table.types for pv in vocab.holding),
+                         vocab.empty_types)
     stats = {"times": times, "demos": len(demos), "successful": len(good), "transitions": len(trans),
              "steps": sum(tr.n_steps for _, tr in good)}
     return model, stats

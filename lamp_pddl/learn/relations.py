@@ -17,6 +17,11 @@ For each ordered type pair ``(t1, t2)`` with regions ``1..K`` (LAMP Sec. 3.2):
   "the plank is held" is then true in every pre-state of a placement although no single grasp
   relation is, and without this relation the intersected preconditions of "put the plank at
   its goal" require no grasp at all (a plan would move a plank nobody holds).
+* ``empty_t(x)``: gripper ``x`` (of type ``t``) holds nothing, from the same channel. A grasp
+  the regions do not cover (Keva's leg held on end) leaves every ``free_gripper_*`` region
+  free, so without this relation a plan grasps a second plank with the first still in hand,
+  and refinement can only reject it. Every demonstrated grasp starts from an empty hand, so
+  grasps require it and the learner needs no notion of "one object at a time".
 
 :class:`Vocabulary` labels whole trajectories at once: ``labels[t, p]`` is the region index
 (0 = none) of object pair ``p`` of each pair table at step ``t``.
@@ -48,6 +53,10 @@ def holding_name(types: tuple[str, str]) -> str:
     return f"holding_{types[0]}_{types[1]}"
 
 
+def empty_name(gripper_type: str) -> str:
+    return f"empty_{gripper_type}"
+
+
 @dataclass(frozen=True, eq=False)
 class PairVocabulary:
     table: PairTable
@@ -58,11 +67,15 @@ class Vocabulary:
     """The invented relations of a model, evaluated on learner objects."""
 
     def __init__(self, objects: tuple[LearnerObject, ...], pairs: tuple[PairVocabulary, ...],
-                 holding: frozenset[tuple[str, str]] = frozenset()):
+                 holding: frozenset[tuple[str, str]] = frozenset(), empty: frozenset[str] = frozenset()):
         self.objects = objects
         self.pairs = tuple(p for p in pairs if p.regions)
         self.holding = tuple(p for p in self.pairs if p.table.has_channel and p.table.types in holding)
         """Gripper pairs with a ``holding_t1_t2`` relation."""
+        self.empty_types = tuple(sorted(empty))
+        self.grippers = tuple(sorted({i for pv in self.pairs if pv.table.has_channel for i, _ in pv.table.pairs
+                                      if objects[i].type in empty}))
+        """Indices of the grippers with an ``empty_t`` relation."""
         self.index = {o.name: i for i, o in enumerate(objects)}
 
     # ------------------------------------------------------------------ names
@@ -77,6 +90,7 @@ class Vocabulary:
                 t = pv.table.types
                 out += [(free_name(t, k), (t[0],)) for k in range(1, len(pv.regions) + 1)]
         out += [(holding_name(pv.table.types), pv.table.types) for pv in self.holding]
+        out += [(empty_name(t), (t,)) for t in self.empty_types]
         return out
 
     def _has_free(self, pv: PairVocabulary) -> bool:
@@ -141,11 +155,13 @@ class Vocabulary:
         return [np.stack([grasp_channel(i, j, held) == 1 for i, j in pv.table.pairs], axis=1) for pv in self.holding]
 
     def codes(self, poses: np.ndarray, held: np.ndarray) -> np.ndarray:
-        """``(steps, columns)`` integer code of the abstract state: labels, free flags, holding flags."""
+        """``(steps, columns)`` integer code of the abstract state: labels, free, holding and empty flags."""
         labels = self.labels(poses, held)
         free = self.free(poses, labels)
         cols = [lab.astype(np.int16) for lab in labels] + [f.reshape(f.shape[0], -1).astype(np.int16) for f in free]
         cols += [h.astype(np.int16) for h in self.holds(held)]
+        if self.grippers:
+            cols.append((held[:, list(self.grippers)] < 0).astype(np.int16))
         return np.concatenate(cols, axis=1) if cols else np.zeros((poses.shape[0], 0), np.int16)
 
     def decode(self, code: np.ndarray) -> frozenset[Atom]:
@@ -171,6 +187,10 @@ class Vocabulary:
                 if code[c]:
                     atoms.add((holding_name(pv.table.types), (names[i], names[j])))
                 c += 1
+        for i in self.grippers:
+            if code[c]:
+                atoms.add((empty_name(self.objects[i].type), (names[i],)))
+            c += 1
         return frozenset(atoms)
 
     def abstract(self, poses: np.ndarray, held: np.ndarray) -> tuple[np.ndarray, list[frozenset[Atom]]]:

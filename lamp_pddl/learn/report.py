@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from lamp_pddl.learn.model import LearnedModel
-from lamp_pddl.learn.relations import free_name, holding_name, relation_name
+from lamp_pddl.learn.relations import empty_name, free_name, holding_name, relation_name
 
 CHANNELS = {-1: "", 0: "while holding nothing", 1: "while holding it", 2: "while holding another object"}
 
@@ -50,6 +50,7 @@ def render_report(model: LearnedModel, stats: dict) -> str:
     n_free = sum(len(model.regions[t]) for t in model.free_pairs)
     lines += [f"{n_rel} pair relations ({sum(len(r) for r in model.regions.values())} regions plus one `_0` "
               f"per type pair), {n_free} free-volume relations, {len(model.holding_pairs)} holding relations, "
+              f"{len(model.empty_types)} empty-gripper relations, "
               f"{len(model.actions)} actions.", ""]
     lines += ["## Relations", "", "| relation | types | support | region |", "|---|---|---|---|"]
     for types in sorted(model.regions):
@@ -64,6 +65,8 @@ def render_report(model: LearnedModel, stats: dict) -> str:
     for types in sorted(model.holding_pairs):
         lines.append(f"| `{holding_name(types)}` | {types[0]}, {types[1]} | | the {types[0]} holds the {types[1]} "
                      f"(recorded grasp) |")
+    for t in sorted(model.empty_types):
+        lines.append(f"| `{empty_name(t)}` | {t} | | the {t} holds nothing (recorded grasp) |")
     lines += ["", "## Actions", ""]
     domain = model.to_domain()
     for a in model.actions:

@@ -126,3 +126,32 @@ def test_transitions_from_different_grasps_are_different_actions():
     assert len(merged) == 1 and merged[0].support == 4
     assert not any(p.startswith("gripper_can_") for p, _ in merged[0].preconditions)
     assert ("holding_gripper_can", ("gripper_extra_p1", "can_p1")) in merged[0].preconditions
+
+
+def test_a_symmetric_effect_numbers_the_held_object_the_same_in_every_transition():
+    # "stand a leg beside the other": the effect is symmetric in the two planks, so both
+    # numberings give the same lifted effect. Which plank is held must decide the numbering,
+    # or "holding" is p1 in one demo and p2 in the other and the intersection drops it (an
+    # action no robot carries out)
+    types = {"gripper": "gripper", "loc": "loc", "plank1": "plank", "plank2": "plank", "plank3": "plank"}
+    fam = {f"plank_plank_{k}": ("plank_plank_0", "plank_plank_1") for k in (0, 1)}
+
+    def trace(held: str, rest: str):
+        before = {("holding_gripper_plank", ("gripper", held)), ("gripper_plank_0", ("gripper", held)),
+                  ("gripper_plank_0", ("gripper", rest)), ("plank_plank_0", (held, rest)),
+                  ("plank_plank_0", (rest, held)), ("loc_plank_1", ("loc", rest))}
+        after = before - {("plank_plank_0", (held, rest)), ("plank_plank_0", (rest, held))} \
+            | {("plank_plank_1", (held, rest)), ("plank_plank_1", (rest, held))}
+        return [frozenset(before), frozenset(after)]
+
+    # the held plank sorts first by name in one demo and last in the others
+    traces = [(0, [0, 1], trace("plank1", "plank2")), (1, [0, 1], trace("plank3", "plank1")),
+              (2, [0, 1], trace("plank2", "plank1"))]
+    acts = invent_actions(transitions(traces), types, {"plank_plank_0", "gripper_plank_0", "loc_plank_0"},
+                          {"gripper"}, fam, ActionConfig(min_support=2, precondition_fraction=1.0))
+    assert len(acts) == 1 and acts[0].support == 3
+    pre = set(acts[0].preconditions)
+    held = [args[1] for p, args in pre if p == "holding_gripper_plank"]
+    assert len(held) == 1  # kept by the intersection: every demo held the same variable
+    rest = ({"plank_p1", "plank_p2"} - set(held)).pop()
+    assert ("loc_plank_1", ("loc_extra_p1", rest)) in pre

@@ -59,11 +59,19 @@ def test_a_holding_relation_makes_every_carry_require_the_grasp(packing, packing
                                                 for p, _ in a.add_effects)]
     assert into_box and all(any(p == hold for p, _ in a.preconditions) for a in into_box)
     assert "`holding_gripper_can`" in (packing_model / "report.md").read_text()
+    # "the hand holds nothing": every grasp needs it and takes it, every release gives it back
+    assert model.empty_types == ("gripper",) and ("empty_gripper", ("gripper",)) in model.predicate_signatures()
+    for a in grasps:
+        g = next(args[0] for p, args in a.add_effects if p == hold)
+        assert ("empty_gripper", (g,)) in a.preconditions and ("empty_gripper", (g,)) in a.delete_effects
+    assert all(any(p == "empty_gripper" for p, _ in a.add_effects) for a in releases)
+    assert "`empty_gripper`" in (packing_model / "report.md").read_text()
     # the paper's vocabulary on request
     out = tmp_path / "plain"
     assert main(["learn", str(packing), "-o", str(out), "--quiet", "--no-holding"]) == 0
     plain = load_model(out)
-    assert plain.holding_pairs == () and "holding_" not in (out / "domain.pddl").read_text()
+    text = (out / "domain.pddl").read_text()
+    assert plain.holding_pairs == () and plain.empty_types == () and "holding_" not in text and "empty_" not in text
 
 
 def test_a_model_written_before_holding_relations_loads_without_them(packing_model, tmp_path):
@@ -73,8 +81,9 @@ def test_a_model_written_before_holding_relations_loads_without_them(packing_mod
     shutil.copytree(packing_model, old)
     d = json.loads((old / "model.json").read_text())
     del d["holding_pairs"]
+    d.pop("empty_types")
     (old / "model.json").write_text(json.dumps(d))
-    assert load_model(old).holding_pairs == ()
+    assert load_model(old).holding_pairs == () and load_model(old).empty_types == ()
 
 
 def test_domain_parses_with_up_and_with_the_pddl_package(packing_model):
