@@ -55,6 +55,17 @@ class TaskView:
         poses, held = self.poses(state, links)
         return self.vocabulary.state(poses, held) | self.vacuous_free()
 
+    def abstract_many(self, states: list[tuple[WorldState, dict[str, Pose]]]) -> list[frozenset[Atom]]:
+        """:meth:`abstract` of many states in one pass of the classifiers (they are vectorised
+        over steps): a refiner checking a thousand candidate placements pays one call, not a
+        thousand."""
+        if not states:
+            return []
+        arrays = [self.poses(s, links) for s, links in states]
+        code = self.vocabulary.codes(np.stack([a[0] for a in arrays]), np.stack([a[1] for a in arrays]))
+        extra = self.vacuous_free()
+        return [self.vocabulary.decode(row) | extra for row in code]
+
     def vacuous_free(self) -> frozenset[Atom]:
         """``free_t1_t2_k(x)`` for type pairs the scene has no ``t2`` of: region k of x has room
         for another ``t2``, since none is there. (A dinner task with bowls only must still meet a

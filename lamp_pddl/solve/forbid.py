@@ -6,6 +6,14 @@ Every action gets conditional effects that advance the marker along the trie whe
 matches a child, or drop it off the trie otherwise; the goal additionally requires that no
 node ending a found plan is marked. The planner is therefore free to reuse any prefix, but not
 to return a plan it returned before. Generic over unified-planning engines.
+
+:func:`forbid_supersequences` forbids more: every plan that holds the steps of a found plan in
+their order, with anything in between. Forbidding the exact plans only, the next plan is the
+last one with a useless two-step loop appended (pick a plank up and put it back), which reduces
+(:mod:`lamp_pddl.solve.reduce`) to the plan already refined: twenty such "top-k" plans of a
+learned Keva pi were one plan. Forbidding the supersequences of each found plan's reduced
+steps, the next plan leaves out one of them or orders them differently (the same placements
+in another order is a different plan geometrically: which can goes into the box first).
 """
 from __future__ import annotations
 
@@ -48,4 +56,33 @@ def forbid_plans(domain, problem, plans: list[list]):
             action.add_effect(marks[n](), False, condition=leave)
     for n in sorted(ends):
         up.add_goal(Not(marks[n]()))
+    return up
+
+
+def forbid_supersequences(domain, problem, plans: list[list]):
+    """A unified-planning problem equal to ``problem`` except that every plan holding one of
+    ``plans`` as a subsequence (its steps in order, anything in between) is invalid.
+
+    Per forbidden plan, 0-ary fluents ``fs_<i>_<j>`` mark how many of its steps the actions so
+    far have matched in order (matching each step as early as possible decides whether a
+    sequence holds another as a subsequence); the goal requires no plan fully matched.
+    """
+    from unified_planning.model import Fluent
+    from unified_planning.shortcuts import And, BoolType, Equals, Not
+
+    from lamp_pddl.pddl.up_bridge import to_up
+
+    up = to_up(domain, problem)
+    for i, plan in enumerate(plans):
+        marks = [Fluent(f"fs_{i}_{j}", BoolType()) for j in range(len(plan) + 1)]
+        for f in marks:
+            up.add_fluent(f, default_initial_value=False)
+        up.set_initial_value(marks[0](), True)
+        for j, step in enumerate(plan):
+            action = up.action(step.operator.name)
+            objs = [o.name for o in step.objects]
+            cond = And(*[Equals(p, up.object(o)) for p, o in zip(action.parameters, objs)]) if objs else True
+            action.add_effect(marks[j + 1](), True, condition=And(marks[j](), cond))
+            action.add_effect(marks[j](), False, condition=And(marks[j](), cond))
+        up.add_goal(Not(marks[len(plan)]()))
     return up

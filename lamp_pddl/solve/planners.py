@@ -125,12 +125,20 @@ def _private_sas_fast_downward():
 
 
 class OneshotPlanner:
-    """Any unified-planning oneshot engine; further plans by forbidding the ones found."""
+    """Any unified-planning oneshot engine; further plans by forbidding the ones found.
+
+    ``forbid="supersequences"`` (default) forbids every plan holding a found plan's reduced steps
+    in their order (:func:`~lamp_pddl.solve.forbid.forbid_supersequences`), so each new plan
+    differs in a step the goal needs or in their order; ``"plans"`` forbids the found plans
+    exactly (the next is often the last one plus a useless loop)."""
 
     name = "oneshot"
 
-    def __init__(self, engine: str = "fast-downward"):
+    def __init__(self, engine: str = "fast-downward", forbid: str = "supersequences"):
+        if forbid not in ("supersequences", "plans"):
+            raise ValueError(f"forbid must be 'supersequences' or 'plans', not {forbid!r}")
         self.engine = engine
+        self.forbid = forbid
 
     def _solve(self, up_problem, timeout: float):
         from unified_planning.engines import PlanGenerationResultStatus as S
@@ -152,17 +160,24 @@ class OneshotPlanner:
 
     def plans(self, domain, problem, k: int, timeout: float) -> Iterator[list]:
         from lamp_pddl.pddl.up_bridge import plan_from_up, to_up
-        from lamp_pddl.solve.forbid import forbid_plans
+        from lamp_pddl.solve.forbid import forbid_plans, forbid_supersequences
+        from lamp_pddl.solve.reduce import reduce_plan
 
         deadline = time.monotonic() + timeout
         found: list[list] = []
+        reduced: list[list] = []
         while len(found) < k:
             left = deadline - time.monotonic()
             if left <= 0.5:
                 if not found:
                     raise PlannerTimeout(f"{self.engine} found no plan within {timeout:.0f} s")
                 return
-            up_problem = to_up(domain, problem) if not found else forbid_plans(domain, problem, found)
+            if not found:
+                up_problem = to_up(domain, problem)
+            elif self.forbid == "supersequences":
+                up_problem = forbid_supersequences(domain, problem, reduced)
+            else:
+                up_problem = forbid_plans(domain, problem, found)
             try:
                 plan = self._solve(up_problem, left)
             except PlannerTimeout:
@@ -175,6 +190,7 @@ class OneshotPlanner:
             if ops in found:
                 return
             found.append(ops)
+            reduced.append(reduce_plan(ops, problem.init, problem.goal))
             yield ops
 
 

@@ -14,7 +14,7 @@ An arm move the arm cannot reach from where the base stands is a whole-body reac
 the base is checked on the abstraction before any motion is planned.
 
 Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses its backend, cfg, rng, stats, gripper,
-``_plan_step``, ``_predicted``, ``_with_base``, ``_base_seed``, ``_kept_base_seed``, ``_move``,
+``_plan_step``, ``_predicted_iter``, ``_with_base``, ``_base_seed``, ``_kept_base_seed``, ``_move``,
 ``_drive_joints``, ``accepted``, ``_holds``, ``_links`` and ``_base_joints``).
 """
 from __future__ import annotations
@@ -35,16 +35,12 @@ class MobileReach:
                  after=None) -> Iterator[Pose]:
         """``targets`` whose predicted effects hold, reaching drive poses first (see module doc)."""
         if kind != "drive" or after is None or not self._base_joints():
-            for pose in targets:
-                if self._predicted(step, state, pose, kind, keep, then=then if kind == "move" else ()):
-                    yield pose
+            yield from self._predicted_iter(step, state, targets, kind, keep, then=then if kind == "move" else ())
             return
         deferred: list[Pose] = []
         checked = 0
         ahead = self._next_targets(after, state)
-        for pose in targets:
-            if not self._predicted(step, state, pose, kind, keep):
-                continue
+        for pose in self._predicted_iter(step, state, targets, kind, keep):
             if checked >= self.cfg.lookahead_candidates:
                 yield pose
                 continue
@@ -66,7 +62,7 @@ class MobileReach:
         spread = targets[:: max(1, len(targets) // self.cfg.lookahead_scan)][: self.cfg.lookahead_scan]
         # those giving the move its effects wherever the base stands (checked once; the
         # relations of the base are checked per drive pose, on these few)
-        return [t for t in spread if self._predicted(after, state, t, "move", base_free=True)]
+        return list(self._predicted_iter(after, state, spread, "move", base_free=True))
 
     def _state_with_base(self, state: WorldState, pose: Pose) -> WorldState:
         """``state`` with the base at ``pose``, the arm as it is and the held object carried."""
@@ -95,7 +91,7 @@ class MobileReach:
             return False  # the drive itself would fail there
         # only targets that would give the move its effects with the base here: a target
         # relative to the base (the held can carried in front of it) is reached from anywhere
-        reachable = [t for t in ahead if self._predicted(after, there, t, "move")]
+        reachable = list(self._predicted_iter(after, there, ahead, "move"))
         for target in reachable[: self.cfg.lookahead_targets]:
             try:
                 b.inverse_kinematics(self.gripper, target, q_seed=q0,
@@ -120,11 +116,9 @@ class MobileReach:
         names = list(b.joint_names)
         arm_only = tuple(n for n in names if n not in self._base_joints())
         tried = 0
-        for pose in targets:
+        for pose in self._predicted_iter(step, state, targets, "move", keep, base_free=True, then=then):
             if tried >= (limit or self.cfg.base_reach_candidates) or self._out_of_time():
                 break
-            if not self._predicted(step, state, pose, "move", keep, base_free=True, then=then):
-                continue
             tried += 1
             b.set_state(state)
             q = None

@@ -44,6 +44,7 @@ from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.motions import Motions, Segment
+from lamp_pddl.solve.predict import EffectPredictor
 from lamp_pddl.solve.reach import MobileReach
 from lamp_pddl.solve.repair import liftable, reset_atoms
 from lamp_pddl.solve.targets import TargetSampler
@@ -92,7 +93,7 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler, Motions, MobileReach):
+class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig()):
         self.backend = backend
         self.view = view
@@ -104,6 +105,12 @@ class Refiner(TargetSampler, Motions, MobileReach):
         self.observed: tuple | None = None
         """(plan step, lifted lost atoms) of the drive that diverged, when it lost relations
         later steps needed (see :meth:`_drive_losing`)."""
+        self.blocked = None
+        """The plan step that cannot follow its predecessor (:mod:`lamp_pddl.solve.blocked`):
+        every try of the predecessor had samples with its own effects, none with this step's."""
+        self._then = [0, 0]
+        """Candidates of the current try with their own predicted effects, and with the
+        following release's too (see :meth:`_predicted_many`)."""
         self._body = {v: k for k, v in view.pddl_names().items()}
         """PDDL object name -> body name (plan steps name PDDL objects, abstractions bodies)."""
 
@@ -121,11 +128,13 @@ class Refiner(TargetSampler, Motions, MobileReach):
         furthest = 0
         self.divergence = None
         self.observed = None
+        self.blocked = None
         n = len(plan)
         states = [start]
         segments: list[Segment] = []
         tries = [0] * n
         diverged = [0] * n
+        blocked = [0] * n
         budget = self.cfg.samples_per_plan_step * n
         later = self._needed_later(plan)
         i = 0
@@ -134,7 +143,12 @@ class Refiner(TargetSampler, Motions, MobileReach):
                 return None
             budget -= 1
             if tries[i] >= self.cfg.samples_per_step:
-                tries[i] = diverged[i] = 0
+                if blocked[i] == tries[i] and i + 1 < n:
+                    # no sample failed for its own sake: the next step is what cannot follow
+                    self.blocked = plan[i + 1]
+                    self.divergence = (sum(len(x.states) for x in segments), list(segments), states[i])
+                    return None
+                tries[i] = diverged[i] = blocked[i] = 0
                 if i == 0:
                     return None
                 self.stats.backtracks += 1
@@ -144,10 +158,12 @@ class Refiner(TargetSampler, Motions, MobileReach):
                 continue
             tries[i] += 1
             self.stats.samples += 1
+            self._then = [0, 0]
             seg = self._attempt(plan[i], states[i], later[i],
                                 self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set(),
                                 plan[i + 1] if i + 1 < n else None)
             if seg is None:
+                blocked[i] += self._then[0] > 0 and self._then[1] == 0
                 continue
             if i + 1 < n and not self.rest_applicable(plan[i + 1:], seg.states[-1]):
                 # the world moved on differently from the model (driving to one can leaves the
@@ -217,7 +233,7 @@ class Refiner(TargetSampler, Motions, MobileReach):
     def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set = frozenset(),
                  after=None) -> Segment | None:
         """One try at ``step``; ``then``: what a release right after it must add (see
-        :meth:`_predicted`); ``after``: the next plan step (a drive looks ahead to it)."""
+        :meth:`_predicted_many`); ``after``: the next plan step (a drive looks ahead to it)."""
         self.backend.set_state(state)
         # what the model predicts a drive leaves alone and a later step needs must survive it (a
         # drive to the table that loses the can from reach would break the pick after it). Only
@@ -272,41 +288,6 @@ class Refiner(TargetSampler, Motions, MobileReach):
             return None
         return seg
 
-    def _predicted(self, step, state: WorldState, pose: Pose, kind: str, keep: set = frozenset(),
-                   base_free: bool = False, then=()) -> bool:
-        """Would the step's effects on the moved bodies hold with the gripper (or base) at ``pose``?
-
-        The paper's interpreter for an action is the intersection of its effect relations'
-        regions; sampling one region and checking the others on the predicted poses (no IK, no
-        motion) keeps only candidates in that intersection. ``base_free``: the base may still
-        move (whole-body reach), so relations of the base are not predicted. ``then``: the add
-        effects of a release right after this step, checked with the hand emptied (the release
-        moves nothing, so where the placement leaves the hand is where its effects must hold:
-        the open hand "at the table" as well as "at the can").
-        """
-        links = dict(self._links(state))
-        held = state.held.get(self.gripper)
-        poses = dict(state.poses)
-        grasp = links[self.gripper].inverse() @ poses[held] if held else None
-        if kind == "drive":
-            links = self._base_moved(links, pose)
-        else:
-            links[self.gripper] = pose
-        if held:
-            poses[held] = links[self.gripper] @ grasp
-        moved = {n for n in links if n in self.view.vocabulary.index} | ({held} if held else set())
-        atoms = self.view.abstract(WorldState(poses, state.joints, state.held), links)
-        skip = {n for n in links if n != self.gripper} if base_free else set()
-
-        def checked(xs):
-            return {a for a in xs if set(a[1]) & moved and not set(a[1]) & skip}
-
-        add, dele = checked(self._named(step.add_effects)), checked(self._named(step.delete_effects))
-        if then and held and not checked(then) <= self.view.abstract(
-                WorldState(poses, state.joints, {**state.held, self.gripper: None}), links):
-            return False
-        return (add | checked(keep)) <= atoms and not (dele & atoms)
-
     def _drive_losing(self, step, state: WorldState, targets: list[Pose], keep: set, after=None) -> Segment | None:
         """A drive realising the step's own effects (the paper's acceptance) but losing some of
         ``keep``: taken only when every lost atom lifts to a reset of the action
@@ -336,7 +317,7 @@ class Refiner(TargetSampler, Motions, MobileReach):
         unlucky round does not teach the solver a side effect the action does not have."""
         for _ in range(rounds):
             kind, targets = self._plan_step(step, state, keep)
-            if kind == "drive" and any(self._predicted(step, state, p, "drive", keep) for p in targets):
+            if kind == "drive" and next(self._predicted_iter(step, state, targets, "drive", keep), None) is not None:
                 return True
         return False
 

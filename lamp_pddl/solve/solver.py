@@ -23,6 +23,7 @@ import numpy as np
 from lamp_pddl.dataset import Trajectory
 from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.registry import BACKENDS
+from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
@@ -153,13 +154,19 @@ class Solver:
                     steps += 1
                     continue
             t = time.monotonic()
+            tried: set[tuple[str, ...]] = set()
             try:
                 for plan in _after(first, lambda: self.planner.plans(planning_domain, bound, cfg.k,
                                                                      max(1.0, deadline - time.monotonic()))):
-                    # two plans may need the same steps; refining the same steps again still
-                    # draws fresh samples, so a repeat is tried like any other plan
+                    # plans differing only in steps the goal does not need reduce to the same
+                    # steps; those were refined with the whole sample budget already, and the
+                    # time is better spent on a plan that differs (a learned Keva pi's first
+                    # three top-k plans were one plan, refined three times)
                     plan = reduce_plan(plan, bound.init, bound.goal)
                     times["task_planning"] += time.monotonic() - t
+                    if _seen(tried, plan):
+                        t = time.monotonic()
+                        continue
                     found_any = True
                     result.plans_tried += 1
                     t = time.monotonic()
@@ -217,6 +224,8 @@ class Solver:
         if div is None or depth >= self.config.max_replans or time.monotonic() > ctx.deadline:
             return None
         _, done_segments, state = div
+        if ctx.refiner.blocked is not None:
+            ctx.blocked.append(ctx.refiner.blocked)
         if ctx.refiner.observed is not None:
             step, items = ctx.refiner.observed
             new = resets_for(ctx.domain, step.name, items) - result.repairs.get(step.name, frozenset())
@@ -227,13 +236,16 @@ class Solver:
         links = ctx.backend.forward_kinematics(np.array(state.joints))
         _, now = ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
         result.replans += 1
+        tried: set[tuple[str, ...]] = set()
         try:
             while True:
                 domain = ctx.domain
                 here = _rebind_init(ctx.problem, domain, now.init)
-                for plan2 in self.planner.plans(domain, here, self.config.replan_k,
+                for plan2 in self.planner.plans(*block_steps(domain, here, ctx.blocked), self.config.replan_k,
                                                 max(1.0, ctx.deadline - time.monotonic())):
-                    plan2 = reduce_plan(plan2, here.init, here.goal)
+                    plan2 = reduce_plan(unblocked(plan2, domain), here.init, here.goal)
+                    if _seen(tried, plan2):
+                        continue
                     got = self._refine(ctx, plan2, state, done_plan, prefix_segments + done_segments, depth + 1,
                                        result)
                     if got is not None:
@@ -287,6 +299,8 @@ class _Context:
     backend: Any
     stall: float | None = None
     """Seconds a refinement may go without reaching a new step (see :meth:`Refiner.refine`)."""
+    blocked: list = field(default_factory=list)
+    """Ground steps refinement showed cannot follow their predecessor (:mod:`lamp_pddl.solve.blocked`)."""
 
 
 def _after(first, plans):
@@ -302,6 +316,15 @@ def _after(first, plans):
         if i == 0 and [op.pddl() for op in plan] == [op.pddl() for op in first]:
             continue
         yield plan
+
+
+def _seen(tried: set[tuple[str, ...]], plan) -> bool:
+    """Was ``plan`` (its ground steps) refined already from here? Records it if not."""
+    key = tuple(op.pddl() for op in plan)
+    if key in tried:
+        return True
+    tried.add(key)
+    return False
 
 
 def _rebind_init(problem, domain, init):

@@ -37,7 +37,7 @@ class TargetSampler:
 
         Candidates come from every region the step must reach (and, for a drive, every base
         region it must keep, such as "the can is still in reach"), interleaved so that each
-        region's samples are tried early; :meth:`_predicted` keeps those in the intersection.
+        region's samples are tried early; :meth:`_predicted_many` keeps those in the intersection.
         """
         held = state.held.get(self.gripper)
         body = self._body

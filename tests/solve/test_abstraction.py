@@ -31,3 +31,23 @@ def test_with_cans_the_free_relations_come_from_the_classifiers_only():
     view, links = _view(task.scene, task.initial.joints)
     assert view.vacuous_free() == frozenset()
     assert ("free_gripper_can_2", ("gripper",)) in view.abstract(task.initial, links)
+
+
+def test_many_states_in_one_pass_give_each_state_its_own_abstraction():
+    # the refiner checks a thousand candidate placements at once; each must come out as alone
+    from lamp_pddl.geometry import Pose
+
+    task = get_domain("packing").test_task(3, 0)
+    view, links = _view(task.scene, task.initial.joints)
+    rng = np.random.default_rng(0)
+    states = []
+    for k in range(12):
+        poses = dict(task.initial.poses)
+        can = f"can{1 + k % 3}"
+        p = poses[can]
+        poses[can] = Pose(tuple(np.asarray(p.position) + rng.normal(0, 0.05, 3)), p.quaternion)
+        held = {"gripper": can if k % 4 == 0 else None}
+        states.append((WorldState(poses, task.initial.joints, held), links))
+    many = view.abstract_many(states)
+    assert many == [view.abstract(s, lk) for s, lk in states]
+    assert len(set(many)) > 1 and view.abstract_many([]) == []

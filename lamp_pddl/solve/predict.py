@@ -1,0 +1,86 @@
+"""Would a candidate target give a plan step its effects? Checked on the abstraction, no motion.
+
+The paper's interpreter for an action is the intersection of its effect relations' regions; the
+refiner samples one region and keeps the candidates whose predicted world (the gripper or base
+moved there, the held body carried along) shows every effect on the moved bodies. A refiner
+checks hundreds of candidates per step (a Keva cross plank's 1152 spins and placements), and the
+learned classifiers are vectorised over steps, so candidates are checked in batches, one
+classifier pass each (:meth:`~lamp_pddl.solve.abstraction.TaskView.abstract_many`): a plank
+across two legs went from 12 s of checks per try to 0.5 s.
+
+Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses its view, gripper, ``_links``,
+``_named``, ``_base_moved`` and ``_then``).
+"""
+from __future__ import annotations
+
+from typing import Iterator
+
+from lamp_pddl.geometry import Pose
+from lamp_pddl.scene import WorldState
+
+
+class EffectPredictor:
+    def _predicted(self, step, state: WorldState, pose: Pose, kind: str, keep: set = frozenset(),
+                   base_free: bool = False, then=()) -> bool:
+        """Would the step's effects on the moved bodies hold with the gripper (or base) at ``pose``?
+        (:meth:`_predicted_many` of one pose.)"""
+        return self._predicted_many(step, state, [pose], kind, keep, base_free, then)[0]
+
+    def _predicted_many(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
+                        base_free: bool = False, then=()) -> list[bool]:
+        """Per target: would the step's effects on the moved bodies hold with the gripper (or
+        base) there?
+
+        The paper's interpreter for an action is the intersection of its effect relations'
+        regions; sampling one region and checking the others on the predicted poses (no IK, no
+        motion) keeps only candidates in that intersection. ``base_free``: the base may still
+        move (whole-body reach), so relations of the base are not predicted. ``then``: the add
+        effects of a release right after this step, checked with the hand emptied (the release
+        moves nothing, so where the placement leaves the hand is where its effects must hold:
+        the open hand "at the table" as well as "at the can").
+        """
+        base_links = dict(self._links(state))
+        held = state.held.get(self.gripper)
+        grasp = base_links[self.gripper].inverse() @ state.poses[held] if held else None
+        worlds = []
+        for pose in targets:
+            links = dict(base_links)
+            if kind == "drive":
+                links = self._base_moved(links, pose)
+            else:
+                links[self.gripper] = pose
+            poses = dict(state.poses)
+            if held:
+                poses[held] = links[self.gripper] @ grasp
+            worlds.append((WorldState(poses, state.joints, state.held), links))
+        moved = {n for n in base_links if n in self.view.vocabulary.index} | ({held} if held else set())
+        skip = {n for n in base_links if n != self.gripper} if base_free else set()
+
+        def checked(xs):
+            return {a for a in xs if set(a[1]) & moved and not set(a[1]) & skip}
+
+        add, dele = checked(self._named(step.add_effects)), checked(self._named(step.delete_effects))
+        need = add | checked(keep)
+        out = [need <= atoms and not (dele & atoms) for atoms in self.view.abstract_many(worlds)]
+        after = checked(then) if then and held else set()
+        if after:
+            ask = [k for k, ok in enumerate(out) if ok]
+            emptied = [(WorldState(worlds[k][0].poses, state.joints, {**state.held, self.gripper: None}),
+                        worlds[k][1]) for k in ask]
+            for k, atoms in zip(ask, self.view.abstract_many(emptied)):
+                out[k] = after <= atoms
+            self._then[0] += len(ask)
+            self._then[1] += sum(out[k] for k in ask)
+        return out
+
+    def _predicted_iter(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
+                        base_free: bool = False, then=()) -> Iterator[Pose]:
+        """The ``targets`` whose predicted effects hold, lazily, checked in batches (one
+        classifier pass per batch; the first batch is small, as its first target often does)."""
+        start, size = 0, 8
+        while start < len(targets):
+            chunk = targets[start:start + size]
+            for pose, ok in zip(chunk, self._predicted_many(step, state, chunk, kind, keep, base_free, then)):
+                if ok:
+                    yield pose
+            start, size = start + size, min(4 * size, 128)
