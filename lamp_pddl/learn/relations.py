@@ -73,8 +73,8 @@ class Vocabulary:
         self.holding = tuple(p for p in self.pairs if p.table.has_channel and p.table.types in holding)
         """Gripper pairs with a ``holding_t1_t2`` relation."""
         self.empty_types = tuple(sorted(empty))
-        self.grippers = tuple(sorted({i for pv in self.pairs if pv.table.has_channel for i, _ in pv.table.pairs
-                                      if objects[i].type in empty}))
+        self.empty_grippers = tuple(sorted({i for pv in self.pairs if pv.table.has_channel
+                                            for i, _ in pv.table.pairs if objects[i].type in empty}))
         """Indices of the grippers with an ``empty_t`` relation."""
         self.index = {o.name: i for i, o in enumerate(objects)}
 
@@ -160,8 +160,8 @@ class Vocabulary:
         free = self.free(poses, labels)
         cols = [lab.astype(np.int16) for lab in labels] + [f.reshape(f.shape[0], -1).astype(np.int16) for f in free]
         cols += [h.astype(np.int16) for h in self.holds(held)]
-        if self.grippers:
-            cols.append((held[:, list(self.grippers)] < 0).astype(np.int16))
+        if self.empty_grippers:
+            cols.append((held[:, list(self.empty_grippers)] < 0).astype(np.int16))
         return np.concatenate(cols, axis=1) if cols else np.zeros((poses.shape[0], 0), np.int16)
 
     def decode(self, code: np.ndarray) -> frozenset[Atom]:
@@ -187,7 +187,7 @@ class Vocabulary:
                 if code[c]:
                     atoms.add((holding_name(pv.table.types), (names[i], names[j])))
                 c += 1
-        for i in self.grippers:
+        for i in self.empty_grippers:
             if code[c]:
                 atoms.add((empty_name(self.objects[i].type), (names[i],)))
             c += 1

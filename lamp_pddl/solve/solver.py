@@ -23,8 +23,8 @@ import numpy as np
 from lamp_pddl.dataset import Trajectory
 from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.registry import BACKENDS
-from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
@@ -236,10 +236,10 @@ class Solver:
         links = ctx.backend.forward_kinematics(np.array(state.joints))
         _, now = ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
         result.replans += 1
-        tried: set[tuple[str, ...]] = set()
         try:
             while True:
                 domain = ctx.domain
+                tried: set[tuple[str, ...]] = set()  # per domain: a repair changes what a plan predicts
                 here = _rebind_init(ctx.problem, domain, now.init)
                 for plan2 in self.planner.plans(*block_steps(domain, here, ctx.blocked), self.config.replan_k,
                                                 max(1.0, ctx.deadline - time.monotonic())):

@@ -75,7 +75,7 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
     from types import SimpleNamespace
 
     from lamp_pddl.solve.planners import PlannerTimeout
-    from lamp_pddl.solve.solver import SolveResult, Solver, _after
+    from lamp_pddl.solve.solver import SolveResult, Solver, _after, _seen
 
     closed = []
 
@@ -107,3 +107,6 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
     assert next(stream) is first and asked == []  # the generator starts only when needed
     assert list(stream) == [other, again] and asked == [0]
     assert list(_after(None, later([again, other]))) == [again, other]
+    # a plan with the steps of one refined already (from the same state) is not refined again
+    tried = set()
+    assert not _seen(tried, first) and _seen(tried, again) and not _seen(tried, other) and _seen(tried, other)
