@@ -38,6 +38,31 @@ def cafe_two_cans(folder, files: dict):
     return b, view, task, domain, problem
 
 
+def packing_scene(model, cans: int):
+    """Packing test task ``cans`` (layout 0) seen through ``model`` with a region goal:
+    ``(backend, view, task, domain, problem, step)``; ``step(name, *objects)`` grounds an operator."""
+    import numpy as np
+
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.registry import create_backend
+    from lamp_pddl.solve.abstraction import TaskView
+    from lamp_pddl.solve.goals import transcribe
+
+    task = get_domain("packing").test_task(cans, 0)
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    domain, problem = view.problem("t", view.abstract(task.initial, links),
+                                   transcribe(view, task, links, np.random.default_rng(0)))
+    objs = {o.name: o for o in problem.all_objects}
+
+    def step(name, *args):
+        return domain.operator_named(name).ground([objs[a] for a in args], domain.types)
+
+    return b, view, task, domain, problem, step
+
+
 CAFE_EXPERT = {
     "domain.pddl": """(define (domain cafe_place)
  (:requirements :strips :typing)

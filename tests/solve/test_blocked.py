@@ -3,15 +3,11 @@ and planning again without that ground step picks another (packing expert model,
 and Fast Downward)."""
 from pathlib import Path
 
-import numpy as np
 import pytest
+from hand_models import packing_scene
 
-from lamp_pddl.domains import get_domain
 from lamp_pddl.expert import load_expert
-from lamp_pddl.registry import create_backend
-from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
-from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.planners import OneshotPlanner
 from lamp_pddl.solve.refine import Refiner
 
@@ -42,20 +38,7 @@ def setup(tmp_path_factory):
     (folder / "domain.pddl").write_text(domain.rstrip()[:-1].rstrip() + RELEASE_HIGH + "\n")
     (folder / "expert.yaml").write_text((EXPERT / "expert.yaml").read_text().replace(
         "  table_can_1:", HIGH_REGION + "  table_can_1:"))
-    model = load_expert(folder)
-    task = get_domain("packing").test_task(1, 0)
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    links = b.forward_kinematics(np.array(task.initial.joints))
-    domain, problem = view.problem("t", view.abstract(task.initial, links),
-                                   transcribe(view, task, links, np.random.default_rng(0)))
-    objs = {o.name: o for o in problem.all_objects}
-
-    def step(name, *args):
-        return domain.operator_named(name).ground([objs[a] for a in args], domain.types)
-
-    return b, view, task, domain, problem, step
+    return packing_scene(load_expert(folder), 1)
 
 
 def test_a_placement_whose_release_cannot_follow_reports_the_release_as_blocked(setup):

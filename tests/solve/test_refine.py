@@ -6,26 +6,14 @@ from lamp_pddl.domains import get_domain
 from lamp_pddl.expert import load_any_model
 from lamp_pddl.registry import create_backend
 from lamp_pddl.solve.abstraction import TaskView
-from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.refine import Refiner
 
 
 @pytest.fixture(scope="module")
 def setup():
-    model = load_any_model("expert:packing")
-    task = get_domain("packing").test_task(2, 0)
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    links = b.forward_kinematics(np.array(task.initial.joints))
-    domain, problem = view.problem("t", view.abstract(task.initial, links),
-                                   transcribe(view, task, links, np.random.default_rng(0)))
-    ops = {op.name: op for op in domain.operators}
-    objs = {o.name: o for o in problem.all_objects}
+    from hand_models import packing_scene
 
-    def step(name, *args):
-        return ops[name].ground([objs[a] for a in args], domain.types)
-
+    b, view, task, domain, problem, step = packing_scene(load_any_model("expert:packing"), 2)
     plan = [step("approach", "gripper1", "can1", "table1"), step("grasp", "gripper1", "can1", "table1"),
             step("lift", "gripper1", "can1", "table1"), step("place", "gripper1", "can1", "table1", "box1"),
             step("release", "gripper1", "can1", "box1"), step("retreat", "gripper1", "can1", "box1")]
