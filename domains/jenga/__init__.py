@@ -43,7 +43,6 @@ FAR_PARK_X_MIN = TABLE_X + TABLE_SIZE[0] / 2 + 0.30
 REACH = {"down": 0.70, "side": 0.62}
 """Preferred distance (m) from the base to the tool point: palm down, and palm on a side."""
 N_TRAIN = 3
-TRAIN_SUPPLY = ((1.07, -0.415), (1.07, -0.315), (1.07, -0.215))
 STAGING = (1.0, -0.03)
 """Where a block is stood on end to be grasped again from the top."""
 TRAIN_ANCHOR_BOX = ((0.98, 1.10), (0.24, 0.29))
@@ -64,7 +63,12 @@ ARM = tuple(f"arm_{i}_joint" for i in range(1, 8))
 TEST_ANCHOR = frame(TABLE_X, 0.22)
 SUPPLY_COLUMNS = (0.815, 1.0, 1.185)
 SUPPLY_ROWS = tuple(-0.43 + 0.056 * k for k in range(8))
-"""The test supply grid: 24 blocks along x, 5 mm apart, on the table's -y half."""
+"""The supply grid: 24 blocks along x, 5 mm apart, on the table's -y half."""
+TRAIN_SUPPLY = tuple((x, y) for y in SUPPLY_ROWS for x in SUPPLY_COLUMNS
+                     if abs(x - STAGING[0]) > BL / 2 or abs(y - STAGING[1]) > 0.06)
+"""Cells of the supply grid a training block may lie in (each demo draws its own): picks in the
+demos then come from all over the supply, as in the test tasks. The cell beside
+:data:`STAGING` is left out, so the demonstrator can stand a block there."""
 TIAGO_HOME = (0.0, 0.0, 0.0, 0.15, 0.2, -1.34, -0.2, 1.94, -1.57, 1.37, 0.0)
 
 
@@ -143,7 +147,7 @@ class JengaDomain:
         poses[GOAL_MARKER] = anchor @ (pre + [moved])[0]
         spots = list(rng.permutation(len(TRAIN_SUPPLY)))
         for n in names[len(pre):]:
-            xy = np.array(TRAIN_SUPPLY[spots.pop()]) + rng.uniform(-0.01, 0.01, 2)
+            xy = np.array(TRAIN_SUPPLY[spots.pop()]) + rng.uniform((-0.01, -0.002), (0.01, 0.002))
             poses[n] = _flat_at(xy, rng.uniform(-0.08, 0.08) + np.pi * rng.integers(0, 2))
         goal = StructureGoal(anchor, tuple(("block", p) for p in pre + [moved]))
         return Task("train", self.name, scene, WorldState(poses, TIAGO_HOME, {"gripper": None}), goal,
@@ -220,12 +224,20 @@ def _heading(side: int) -> float:
     return 0.0 if side > 0 else np.pi
 
 
-def park(tool: Pose, reach: float, side: int) -> np.ndarray:
+PARK_NOISE = (0.015, 0.01, 0.04)
+"""How far a parked base may be from where it aims (m back from the table, m sideways, rad of
+heading). A real base never parks exactly; a demonstrator that does teaches regions with no
+spread in heading, which no base pose sampled relative to a block (whose yaw varies) can meet."""
+
+
+def park(tool: Pose, reach: float, side: int, rng: np.random.Generator | None = None) -> np.ndarray:
     """A base pose on ``side`` of the table facing it, the tool point ``reach`` ahead (or as
-    near as the table allows)."""
+    near as the table allows), off by up to :data:`PARK_NOISE` when ``rng`` is given."""
     x, y = tool.position[:2]
-    bx = min(PARK_X_MAX, x - reach) if side > 0 else max(FAR_PARK_X_MIN, x + reach)
-    return np.array([bx, y, _heading(side)])
+    back, across, turn = (rng.uniform((0.0, -1.0, -1.0), (1.0, 1.0, 1.0)) * PARK_NOISE if rng is not None
+                          else (0.0, 0.0, 0.0))
+    bx = min(PARK_X_MAX, x - reach) - back if side > 0 else max(FAR_PARK_X_MIN, x + reach) + back
+    return np.array([bx, y + across, _heading(side) + turn])
 
 
 def free_side(target: Pose, others: list[Pose]) -> int:
@@ -275,14 +287,14 @@ def block_segments(demo: ScriptedDemo, obj: str, start: Pose, target: Pose, othe
         grasp = palm_grasp(float(rng.uniform(-0.01, 0.01)), a, gap())
         tool = min((raised(v, PLACE_GAP) @ grasp for v in goals), key=lambda t: abs(_wrap(_tool_yaw(t) - h_place)))
         return (_manipulate(demo, pick_segments(demo, obj, start @ grasp, CLEAR_Z, arm, ARM),
-                            park(start @ grasp, REACH["down"], s_pick))
+                            park(start @ grasp, REACH["down"], s_pick, rng))
                 + _manipulate(demo, place_segments(demo, grasp, goals, CLEAR_Z, arm, RETREAT, ARM),
-                              park(tool, REACH["down"], s_place)))
+                              park(tool, REACH["down"], s_place, rng)))
     # the end at ``sign`` * x goes up; the fingers point to the other end, ahead of the base at the pick
     sign = 1.0 if abs(_wrap(pick_yaw + np.pi)) < np.pi / 2 else -1.0
     side = palm_grasp(sign * UPRIGHT_OFFSET, 0.0 if sign < 0 else np.pi, gap())
     segments = _manipulate(demo, pick_segments(demo, obj, start @ side, CLEAR_Z, arm, ARM),
-                           park(start @ side, REACH["down"], s_pick))
+                           park(start @ side, REACH["down"], s_pick, rng))
 
     def facing(s: int) -> Callable[[np.ndarray], bool]:  # grasped end up, the palm's face looking at side s
         return lambda r: sign * r[2, 0] > 0.5 and np.dot(r[:2, 2], [-s, 0.0]) > np.cos(np.pi / 4)
@@ -292,11 +304,11 @@ def block_segments(demo: ScriptedDemo, obj: str, start: Pose, target: Pose, othe
         direct = [v for v in variants(target, facing(s)) if out is None or np.dot(v.rotation()[:2, 2], out) > 0.3]
         if direct and rng.random() < 0.7:
             return segments + _manipulate(demo, place_segments(demo, side, direct, CLEAR_Z, arm, RETREAT, ARM),
-                                          park(raised(direct[0], PLACE_GAP) @ side, REACH["side"], s))
+                                          park(raised(direct[0], PLACE_GAP) @ side, REACH["side"], s, rng))
     stand = next(v for v in variants(st.on_end(STAGING[0], STAGING[1], TABLE_H, np.pi)) if facing(1)(v.rotation()))
     stood = raised(stand, PLACE_GAP)
     segments += _manipulate(demo, place_segments(demo, side, [stand], CLEAR_Z, arm, RETREAT, ARM),
-                            park(stood @ side, REACH["side"], 1))
+                            park(stood @ side, REACH["side"], 1, rng))
     up = float(np.sign(stood.rotation()[2, 0]))  # which end of the stood block is on top
     goals = variants(target, lambda r: up * r[2, 0] > 0.5)
     h_place = _heading(s_place)
@@ -306,9 +318,9 @@ def block_segments(demo: ScriptedDemo, obj: str, start: Pose, target: Pose, othe
     tool = min((raised(v, PLACE_GAP) @ top for v in goals), key=lambda t: abs(_wrap(_tool_yaw(t) - h_place)))
     return (segments
             + _manipulate(demo, pick_segments(demo, obj, stood @ top, CLEAR_Z, arm, ARM),
-                          park(stood @ top, REACH["down"], 1))
+                          park(stood @ top, REACH["down"], 1, rng))
             + _manipulate(demo, place_segments(demo, top, goals, CLEAR_Z, arm, RETREAT, ARM),
-                          park(tool, REACH["down"], s_place)))
+                          park(tool, REACH["down"], s_place, rng)))
 
 
 DOMAIN = JengaDomain()

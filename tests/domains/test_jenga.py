@@ -8,7 +8,9 @@ from lamp_pddl.backend import IKConfig
 from lamp_pddl.dataset import Dataset
 from lamp_pddl.demos import DemoConfig, generate_dataset
 from lamp_pddl.domains import get_domain
-from lamp_pddl.domains.jenga import PIECES, TABLE_H, TABLE_SIZE, TABLE_X, palm_grasp, structures as st
+from lamp_pddl.domains.jenga import (FAR_PARK_X_MIN, PARK_NOISE, PARK_X_MAX, PIECES, REACH, STAGING, SUPPLY_COLUMNS,
+                                     SUPPLY_ROWS, TABLE_H, TABLE_SIZE, TABLE_X, TRAIN_SUPPLY, palm_grasp, park,
+                                     structures as st)
 from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.scene import WorldState
@@ -105,6 +107,41 @@ def test_training_draws_every_piece():
     assert kinds == set(PIECES)
 
 
+def test_training_blocks_lie_all_over_the_supply():
+    """Training picks come from every supply cell a test task uses (bar the one beside the
+    staging spot): a learner that saw blocks in three fixed spots has no relation for a block
+    anywhere else on the table, so no test block could be picked."""
+    cells = np.array(TRAIN_SUPPLY)
+    used = set()
+    for i in range(300):
+        task = DOMAIN.training_task(np.random.default_rng([0, i]))
+        slots = [s for _, s in task.goal.world_slots()]
+        for p in blocks(task).values():
+            if any(p.is_close(s, 1e-9, 1e-9) for s in slots):
+                continue
+            d = np.abs(cells - np.array(p.position[:2]))
+            k = int(np.argmin(d.sum(axis=1)))
+            assert d[k, 0] <= 0.01 + 1e-12 and d[k, 1] <= 0.002 + 1e-12
+            used.add(k)
+    assert used == set(range(len(cells)))
+    grid = {(x, y) for y in SUPPLY_ROWS for x in SUPPLY_COLUMNS}
+    assert set(TRAIN_SUPPLY) <= grid and len(grid - set(TRAIN_SUPPLY)) == 1
+    (x, y), = grid - set(TRAIN_SUPPLY)
+    assert abs(x - STAGING[0]) < 1e-9 and abs(y - STAGING[1]) < 0.06
+
+
+def test_parking_is_off_by_a_little_and_never_nearer_the_table():
+    rng = np.random.default_rng(0)
+    tool = Pose((1.1, -0.2, TABLE_H + 0.1))
+    near = np.array([park(tool, 0.7, 1, rng) for _ in range(200)])
+    far = np.array([park(tool, 0.7, -1, rng) for _ in range(200)])
+    assert (near[:, 0] <= PARK_X_MAX + 1e-12).all() and (far[:, 0] >= FAR_PARK_X_MIN - 1e-12).all()
+    assert np.abs(near[:, 1] + 0.2).max() <= PARK_NOISE[1] and np.abs(near[:, 2]).max() <= PARK_NOISE[2]
+    assert np.abs(np.abs(far[:, 2]) - np.pi).max() <= PARK_NOISE[2]
+    assert near[:, 2].std() > PARK_NOISE[2] / 4  # a heading spread for the learner to see
+    assert np.allclose(park(tool, 0.7, 1), [1.1 - 0.7, -0.2, 0.0]) and park(tool, 0.5, 1)[0] == PARK_X_MAX
+
+
 def test_test_tasks(backend, tmp_path):
     tasks = DOMAIN.test_tasks()
     assert len(tasks) >= 12
@@ -131,10 +168,10 @@ def test_tiago_can_reach_a_block(backend):
     task = DOMAIN.training_task(np.random.default_rng([0, 0]))
     backend.load(task.scene)
     name, block = next((n, p) for n, p in sorted(blocks(task).items()) if p.position[1] < 0)
-    q = np.array(task.initial.joints)
-    q[:3] = (block.position[0] - 0.7, block.position[1], 0.0)
-    backend.set_state(task.initial.with_joints(q))
     tool = block @ palm_grasp(0.0, -np.arctan2(block.rotation()[1, 0], block.rotation()[0, 0]), 0.01)
+    q = np.array(task.initial.joints)
+    q[:3] = park(tool, REACH["down"], 1)
+    backend.set_state(task.initial.with_joints(q))
     backend.inverse_kinematics("gripper", tool, q_seed=q, config=IKConfig(active_joints=tuple(backend.arm_joints)))
 
 
