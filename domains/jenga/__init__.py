@@ -7,8 +7,9 @@ side of the palm, so blocks are held with the palm over a face: flat over the to
 fingers pointing ahead; on end against the wide face, fingers pointing down. Training: three
 blocks; one is moved from the supply onto 0-2 blocks already standing at a random table pose
 (arch pieces, stacks, crossings, tower-layer and wall neighbours, bridges, pyramid steps, a
-block on end on a flat one). Test tasks: towers of crosswise layers, arches, walls, a
-stonehenge, ... of 3 to 24 blocks.
+block on end on a flat one). The supply blocks lie in random cells of the test tasks' supply
+grid, and the base parks a little off where it aims (:data:`PARK_NOISE`). Test tasks: towers of
+crosswise layers, arches, walls, a stonehenge, ... of 3 to 24 blocks.
 
 Every scene also has one goal-location marker ``goal1`` (type ``goal``, see
 :func:`lamp_pddl.domains.base.goal_marker`) at the world pose of the structure's first slot
@@ -226,8 +227,9 @@ def _heading(side: int) -> float:
 
 PARK_NOISE = (0.015, 0.01, 0.04)
 """How far a parked base may be from where it aims (m back from the table, m sideways, rad of
-heading). A real base never parks exactly; a demonstrator that does teaches regions with no
-spread in heading, which no base pose sampled relative to a block (whose yaw varies) can meet."""
+heading; on the far side only below pi). A real base never parks exactly; a demonstrator that
+does teaches regions with no spread in heading, which no base pose sampled relative to a block
+(whose yaw varies) can meet."""
 
 
 def park(tool: Pose, reach: float, side: int, rng: np.random.Generator | None = None) -> np.ndarray:
@@ -237,7 +239,9 @@ def park(tool: Pose, reach: float, side: int, rng: np.random.Generator | None = 
     back, across, turn = (rng.uniform((0.0, -1.0, -1.0), (1.0, 1.0, 1.0)) * PARK_NOISE if rng is not None
                           else (0.0, 0.0, 0.0))
     bx = min(PARK_X_MAX, x - reach) - back if side > 0 else max(FAR_PARK_X_MIN, x + reach) + back
-    return np.array([bx, y + across, _heading(side) + turn])
+    # facing -x the heading is pi, the yaw joint's limit: it may only turn below pi (a heading
+    # of pi + 0.01 wraps to -pi + 0.01, and the drive to it would spin the base round)
+    return np.array([bx, y + across, _heading(side) + (turn if side > 0 else -abs(turn))])
 
 
 def free_side(target: Pose, others: list[Pose]) -> int:

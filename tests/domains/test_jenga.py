@@ -137,7 +137,7 @@ def test_parking_is_off_by_a_little_and_never_nearer_the_table():
     far = np.array([park(tool, 0.7, -1, rng) for _ in range(200)])
     assert (near[:, 0] <= PARK_X_MAX + 1e-12).all() and (far[:, 0] >= FAR_PARK_X_MIN - 1e-12).all()
     assert np.abs(near[:, 1] + 0.2).max() <= PARK_NOISE[1] and np.abs(near[:, 2]).max() <= PARK_NOISE[2]
-    assert np.abs(np.abs(far[:, 2]) - np.pi).max() <= PARK_NOISE[2]
+    assert (far[:, 2] <= np.pi).all() and (far[:, 2] >= np.pi - PARK_NOISE[2]).all()  # inside the yaw joint's limits
     assert near[:, 2].std() > PARK_NOISE[2] / 4  # a heading spread for the learner to see
     assert np.allclose(park(tool, 0.7, 1), [1.1 - 0.7, -0.2, 0.0]) and park(tool, 0.5, 1)[0] == PARK_X_MAX
 
