@@ -1,6 +1,7 @@
 """Refiner bookkeeping on the packing expert model: what later steps need, and divergence detection."""
 import numpy as np
 import pytest
+from hand_models import CAFE_EXPERT, REACH_EXPERT, cafe_two_cans, load_hand_model, packing_scene
 
 from lamp_pddl.domains import get_domain
 from lamp_pddl.expert import load_any_model
@@ -11,8 +12,6 @@ from lamp_pddl.solve.refine import Refiner
 
 @pytest.fixture(scope="module")
 def setup():
-    from hand_models import packing_scene
-
     b, view, task, domain, problem, step = packing_scene(load_any_model("expert:packing"), 2)
     plan = [step("approach", "gripper1", "can1", "table1"), step("grasp", "gripper1", "can1", "table1"),
             step("lift", "gripper1", "can1", "table1"), step("place", "gripper1", "can1", "table1", "box1"),
@@ -61,7 +60,6 @@ def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path, object_in_hand
     # the base at every surface); the refiner then drives the base to where whole-body IK puts
     # it, with the arm as it is, and moves the arm from there
     from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp
-    from hand_models import CAFE_EXPERT, load_hand_model
 
     model = load_hand_model(tmp_path, CAFE_EXPERT)
     cafe = get_domain("cafe")
@@ -115,7 +113,6 @@ def test_a_step_whose_result_breaks_the_rest_of_the_plan_is_sampled_again_before
     from pathlib import Path
 
     from lamp_pddl.solve.refine import RefineConfig
-    from hand_models import REACH_EXPERT, cafe_two_cans
 
     b, view, task, domain, problem = cafe_two_cans(Path(tempfile.mkdtemp()), REACH_EXPERT)
     objs = {o.name: o for o in problem.all_objects}
