@@ -8,8 +8,7 @@
    planks) go to the smallest lifted pre-state, robot relations first, so the held plank is the
    same variable in every transition. Unchanged *context* objects become extra
    parameters ``?<type>_extra_p<k>``: those linked to a changed object by a region relation
-   (not a ``_0`` relation) in ``s``, robot parts linked by any relation (the acting gripper),
-   and what such a gripper holds.
+   (not a ``_0`` relation) in ``s``, and robot parts linked by any relation (the acting gripper).
    Static bodies are hubs (a table relates to every can on it), so links *from* a changed static
    body bring in nothing: moving one can off a table does not involve the other cans.
 3. **Clustering** by the lifted (added, deleted) sets and, when a changed object is held, by
@@ -17,11 +16,7 @@
    change); one action per cluster with at least ``min_support`` transitions. A plank stood on
    end from an edge grasp and one laid flat from a top grasp both "put the plank at its goal";
    as one action their intersected preconditions name no grasp, so a plan would stand a plank
-   on end from the top grasp, which the demos never did. Likewise by the **load**: what a
-   gripper holds that the change leaves alone (a drive carrying a glass changes only where the
-   base is). The held object is then a context parameter: merged with the empty-handed drives,
-   the intersection would name no load, and a plan would drive off with a glass still standing
-   in the hand on the side table, which the demos never did (they carried it pulled in).
+   on end from the top grasp, which the demos never did.
 4. **Effects**: the cluster's sets; an added pair relation also deletes the pair's other
    relations (they are mutually exclusive), so the action is correct from any state.
 5. **Preconditions**: the atoms of at least ``precondition_fraction`` of the lifted pre-states
@@ -57,8 +52,6 @@ class ActionConfig:
     require the base at the table (true before 82 of 99 placements)."""
     split_by_grasp: bool = True
     """Cluster by the grasp a changed object is held in, too (see the module docstring)."""
-    split_by_load: bool = True
-    """Cluster by what a gripper holds that the change leaves alone, too (see the module docstring)."""
 
 
 @dataclass(frozen=True)
@@ -156,10 +149,8 @@ def _canonical_changed(add, dele, types: dict[str, str], cfg: ActionConfig, befo
 
 
 def lift_transition(tr: Transition, types: dict[str, str], none_preds: set[str], robot: set[str],
-                    cfg: ActionConfig, static: frozenset[str] = frozenset(), loads: frozenset[str] = frozenset()
-                    ) -> tuple[LiftedKey, tuple[Atom, ...], dict[str, str]]:
-    """Lifted (add, delete) key, lifted pre-state and the object -> variable mapping;
-    ``loads``: the holding relations (what they hold is context when a holder is)."""
+                    cfg: ActionConfig, static: frozenset[str] = frozenset()) -> tuple[LiftedKey, tuple[Atom, ...], dict[str, str]]:
+    """Lifted (add, delete) key, lifted pre-state and the object -> variable mapping."""
     add, dele = tr.after - tr.before, tr.before - tr.after
     mapping = _canonical_changed(add, dele, types, cfg, tr.before, robot)
     changed = set(mapping)
@@ -175,9 +166,6 @@ def lift_transition(tr: Transition, types: dict[str, str], none_preds: set[str],
                 continue
             pattern = "%s(%s)" % (p, ",".join(mapping.get(a, "*") for a in args))
             links.setdefault(o, []).append(pattern)
-    for p, args in sorted(tr.before):  # the load of a gripper that acts or is context
-        if p in loads and args[-1] not in changed and (args[0] in changed or args[0] in links):
-            links.setdefault(args[-1], []).append("%s(%s)" % (p, ",".join(mapping.get(a, "*") for a in args)))
     extras = sorted(links, key=lambda o: (types[o], sorted(links[o]), o))
     counters: dict[str, int] = {}
     full = dict(mapping)
@@ -190,22 +178,18 @@ def lift_transition(tr: Transition, types: dict[str, str], none_preds: set[str],
 
 def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: set[str], robot: set[str],
                    families: dict[str, tuple[str, ...]], cfg: ActionConfig = ActionConfig(),
-                   static: frozenset[str] = frozenset(), grasps: frozenset[str] = frozenset(),
-                   loads: frozenset[str] = frozenset()) -> list[InventedAction]:
+                   static: frozenset[str] = frozenset(), grasps: frozenset[str] = frozenset()
+                   ) -> list[InventedAction]:
     """Cluster, intersect, prune and name actions (see the module docstring). ``grasps``: the
-    relations of holding regions (a gripper holding an object in one particular grasp);
-    ``loads``: the holding relations (``holding_gripper_glass``)."""
+    relations of holding regions (a gripper holding an object in one particular grasp)."""
     clusters: dict[tuple, list[tuple[Atom, ...]]] = {}
     var_types: dict[str, str] = {}
     changing_preds: set[str] = set()
     for tr in trans:
-        key, pre, mapping = lift_transition(tr, types, none_preds, robot, cfg, frozenset(static),
-                                            frozenset(loads) if cfg.split_by_load else frozenset())
-        moved = {v for _, args in key[0] + key[1] for v in args}
+        key, pre, mapping = lift_transition(tr, types, none_preds, robot, cfg, frozenset(static))
         if cfg.split_by_grasp and grasps:
+            moved = {v for _, args in key[0] + key[1] for v in args}
             key = key + (tuple(a for a in pre if a[0] in grasps and a[1][-1] in moved),)
-        if cfg.split_by_load and loads:
-            key = key + (tuple(a for a in pre if a[0] in loads and a[1][-1] not in moved),)
         clusters.setdefault(key, []).append(pre)
         for o, v in mapping.items():
             var_types[v] = types[o]

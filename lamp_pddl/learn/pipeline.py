@@ -27,7 +27,7 @@ from lamp_pddl.learn.actions import ActionConfig, invent_actions, transitions
 from lamp_pddl.learn.model import LearnedModel, npz_bytes
 from lamp_pddl.learn.objects import MOVABLE, ROBOT, STATIC, held_matrix, learner_objects, trajectory_poses, type_order
 from lamp_pddl.learn.regions import RegionConfig, learn_regions
-from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, holding_name, relation_name
+from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, relation_name
 from lamp_pddl.learn.relposes import RestConfig
 from lamp_pddl.learn.samples import collect, pair_tables
 
@@ -123,8 +123,7 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
                        for k, r in enumerate(pv.regions, start=1) if r.channel == 1)
     actions = invent_actions(trans, {o.name: o.type for o in objects}, vocab.none_predicates(),
                              {o.name for o in objects if o.role == ROBOT}, families, acfg,
-                             frozenset(o.name for o in objects if o.role == STATIC), grasps,
-                             frozenset(holding_name(pv.table.types) for pv in vocab.holding))
+                             frozenset(o.name for o in objects if o.role == STATIC), grasps)
     t = stage("actions", t)
     bar.close()
 

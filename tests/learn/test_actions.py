@@ -155,39 +155,3 @@ def test_a_symmetric_effect_numbers_the_held_object_the_same_in_every_transition
     assert len(held) == 1  # kept by the intersection: every demo held the same variable
     rest = ({"plank_p1", "plank_p2"} - set(held)).pop()
     assert ("loc_plank_1", ("loc_extra_p1", rest)) in pre
-
-
-def test_a_drive_carrying_a_load_is_its_own_action_that_requires_the_load_carried():
-    # drives to the table, empty-handed (arm tucked) and carrying a cup (held over the base):
-    # the change is the same (only where the base is), but the loaded drive must name the cup,
-    # held and carried, or a plan drives off with a cup still standing in the hand on a table
-    def drive(cup=None):
-        ctx = {("base_table_0", ("base", "table")), ("base_gripper_1", ("base", "gripper"))}
-        if cup:
-            ctx |= {("holding_gripper_can", ("gripper", cup)), ("can_gripper_2", (cup, "gripper")),
-                    ("base_can_1", ("base", cup)), ("table_can_0", ("table", cup))}
-        after = ctx - {("base_table_0", ("base", "table"))} | {("base_table_1", ("base", "table"))}
-        return [frozenset(ctx), frozenset(after)]
-
-    traces = [(i, [0, 1], drive(c)) for i, c in enumerate([None, None, "cup1", "cup2"])]
-    # one grasp (too rare to be an action): holding and the grasp relation change in the demos
-    grasped = drive("cup1")[0]
-    traces.append((4, [0, 1], [grasped - {("holding_gripper_can", ("gripper", "cup1")),
-                                          ("can_gripper_2", ("cup1", "gripper"))}, grasped]))
-    families = FAMILIES | {n: ("base_table_0", "base_table_1") for n in ("base_table_0", "base_table_1")}
-    none = NONE | {"base_can_0"}
-    loads = frozenset({"holding_gripper_can"})
-    split = invent_actions(transitions(traces), TYPES, none, ROBOT, families, ActionConfig(min_support=2), STATIC,
-                           loads=loads)
-    assert len(split) == 2 and all(a.support == 2 for a in split)
-    empty, loaded = sorted(split, key=lambda a: len(a.parameters))
-    assert [t for _, t in empty.parameters] == ["base", "gripper", "table"]
-    assert ("can_extra_p1", "can") in loaded.parameters and "can_extra_p1" not in loaded.changed
-    assert {("holding_gripper_can", ("gripper_extra_p1", "can_extra_p1")), ("base_can_1", ("base_p1", "can_extra_p1")),
-            ("can_gripper_2", ("can_extra_p1", "gripper_extra_p1"))} <= set(loaded.preconditions)
-    assert loaded.add_effects == empty.add_effects == (("base_table_1", ("base_p1", "table_p1")),)
-    # clustered by the change alone: one drive that names no load
-    merged = invent_actions(transitions(traces), TYPES, none, ROBOT, families,
-                            ActionConfig(min_support=2, split_by_load=False), STATIC, loads=loads)
-    assert len(merged) == 1 and merged[0].support == 4
-    assert not any(t == "can" for _, t in merged[0].parameters)
