@@ -6,9 +6,7 @@ base stops; the demos drove to where the next placement was in reach, but that i
 action's business, and a base parked at the table's other end makes every following placement
 fail (or need a whole-body reach that loses "at the table", which a later release relies on).
 So a drive followed by an arm move tries first the base poses from which arm-only IK reaches one
-of the move's own sampled targets that would give the move its effects with the base there;
-among them first those where the demos stood relative to the body the move brings or reaches
-(sampled from the learned base-body region at the move's targets). The
+of the move's own sampled targets that would give the move its effects with the base there. The
 check is a few short IK solves per candidate, with no motion planning; a drive with no reaching
 candidate falls back to the others, in their order.
 
@@ -16,12 +14,11 @@ An arm move the arm cannot reach from where the base stands is a whole-body reac
 the base is checked on the abstraction before any motion is planned.
 
 Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses its backend, cfg, rng, stats, gripper,
-``_plan_step``, ``_predicted_iter``, ``_with_base``, ``_base_seed``, ``_stand_pose``, ``_kept_base_seed``, ``_move``,
+``_plan_step``, ``_predicted_iter``, ``_with_base``, ``_base_seed``, ``_kept_base_seed``, ``_move``,
 ``_drive_joints``, ``accepted``, ``_holds``, ``_links`` and ``_base_joints``).
 """
 from __future__ import annotations
 
-from itertools import chain
 from typing import Iterator
 
 import numpy as np
@@ -31,7 +28,6 @@ from lamp_pddl.errors import BackendError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.motions import Segment
-from lamp_pddl.solve.targets import upright, yaw_of
 
 
 class MobileReach:
@@ -44,9 +40,7 @@ class MobileReach:
         deferred: list[Pose] = []
         checked = 0
         ahead = self._next_targets(after, state)
-        stands = self._stands_for(after, state, ahead, [yaw_of(p) for p in targets])
-        for pose in chain(self._predicted_iter(step, state, stands, kind, keep),
-                          self._predicted_iter(step, state, targets, kind, keep)):
+        for pose in self._predicted_iter(step, state, targets, kind, keep):
             if checked >= self.cfg.lookahead_candidates:
                 yield pose
                 continue
@@ -56,46 +50,6 @@ class MobileReach:
             else:
                 deferred.append(pose)
         yield from deferred
-
-    def _lookahead(self, steps: list, state: WorldState):
-        """The step a drive looks ahead to: the first of ``steps`` bringing the gripper, or what
-        it holds, into a region of a body that stays put (a placement at the goal, the approach
-        to a glass); None if a drive, grasp or release comes first. Arm moves relative to the
-        base in between (taking the carried bowl out from over the base) are reached from
-        wherever the base stands, so looking ahead only to them would not choose the stand."""
-        held = state.held.get(self.gripper)
-        for step in steps[: self.cfg.lookahead_steps]:
-            if any(a.predicate.name.startswith("holding_") for a in chain(step.add_effects, step.delete_effects)):
-                return None
-            for atom in step.add_effects:
-                if len(atom.objects) != 2:
-                    continue
-                a, b = (self._body[o.name] for o in atom.objects)
-                if self._region_atom(atom.predicate.name, a, b) is None:
-                    continue
-                if self._is_base(a) and b not in (self.gripper, held):
-                    return None  # another drive
-                moving = (self.gripper, held)
-                if (a in moving and self._stays(b, held)) or (b in moving and self._stays(a, held)):
-                    return step
-        return None
-
-    def _stands_for(self, after, state: WorldState, ahead: list[Pose] | None,
-                    headings: list[float] = ()) -> list[Pose]:
-        """Drive poses where the demos stood relative to what ``after`` brings or reaches with
-        the gripper at one of its targets ``ahead`` (:meth:`_stand_pose`), ``lookahead_scan`` of
-        them. The drive's own regions say only "at the table", and most of their samples stand
-        too far along it for the next placement; these stand where placing there was done, and
-        are tried first when they also give the drive its effects. ``headings``: yaws of the
-        drive's own samples, taken by stands around a body that looks the same from every side
-        (see :meth:`_stand_pose`)."""
-        out: list[Pose] = []
-        for k in range(self.cfg.lookahead_scan if ahead else 0):
-            pose = self._stand_pose(state, ahead[k % len(ahead)], after,
-                                    headings[k % len(headings)] if len(headings) else None)
-            if pose is not None and upright(pose):
-                out.append(pose)
-        return out
 
     def _next_targets(self, after, state: WorldState) -> list[Pose] | None:
         """``after``'s targets worth reaching: of up to ``lookahead_scan`` of them, spread over

@@ -14,11 +14,10 @@ For each plan step (paper App. F, STAMP-style):
   (the paper's free-volume idea), so a box is filled from its sides, not its centre;
 * a step that only *leaves* regions (adds ``_0`` relations) moves the gripper to sampled nearby
   poses, lifted off the support, until it is out of them;
-* on a mobile robot, a drive followed by an arm move (to a body that stays put, within a few
-  steps) tries first the base poses from which the arm reaches that move's targets, and an arm
-  move whose targets the arm cannot reach from where the base stands drives the base first, to
-  where whole-body IK (seeded from the learned base-object region) puts it, then moves the arm
-  (:mod:`lamp_pddl.solve.reach`).
+* on a mobile robot, a drive followed by an arm move tries first the base poses from which the
+  arm reaches that move's targets, and an arm move whose targets the arm cannot reach from
+  where the base stands drives the base first, to where whole-body IK (seeded from the learned
+  base-object region) puts it, then moves the arm (:mod:`lamp_pddl.solve.reach`).
 
 A step is accepted when the learned abstraction of the new state contains the step's add effects
 and none of its delete effects. Each step gets ``samples_per_step`` tries; when they run out the
@@ -75,9 +74,6 @@ class RefineConfig:
     lookahead_targets: int = 3
     """Of the next move's targets (``lookahead_scan`` looked at), how many IK tries per drive pose."""
     lookahead_restarts: int = 2
-    lookahead_steps: int = 3
-    """A drive looks this many steps ahead for the arm move it must stand for (see
-    :meth:`~lamp_pddl.solve.reach.MobileReach._lookahead`)."""
     divergence_retries: int = 2
     """Fresh tries of a step whose result leaves the rest of the plan inapplicable, before the
     divergence goes to the solver to replan: where the base stands after a whole-body placement
@@ -165,7 +161,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
             self._then = [0, 0]
             seg = self._attempt(plan[i], states[i], later[i],
                                 self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set(),
-                                self._lookahead(plan[i + 1:], states[i]))
+                                plan[i + 1] if i + 1 < n else None)
             if seg is None:
                 blocked[i] += self._then[0] > 0 and self._then[1] == 0
                 continue
@@ -237,8 +233,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
     def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set = frozenset(),
                  after=None) -> Segment | None:
         """One try at ``step``; ``then``: what a release right after it must add (see
-        :meth:`_predicted_many`); ``after``: the later plan step a drive looks ahead to
-        (:meth:`_lookahead`)."""
+        :meth:`_predicted_many`); ``after``: the next plan step (a drive looks ahead to it)."""
         self.backend.set_state(state)
         # what the model predicts a drive leaves alone and a later step needs must survive it (a
         # drive to the table that loses the can from reach would break the pick after it). Only

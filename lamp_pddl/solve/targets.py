@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lamp_pddl.geometry import Pose, matrix_to_quat, quat_angle, quat_from_axis_angle
+from lamp_pddl.geometry import Pose, matrix_to_quat, quat_angle
 from lamp_pddl.learn.objects import MOVABLE, ROBOT
 from lamp_pddl.learn.relations import relation_name
 from lamp_pddl.learn.relposes import features_to_pose, symmetry_group, unfold_primary
@@ -96,7 +96,7 @@ class TargetSampler:
             # every equivalent orientation of a symmetric b puts the base on another side of it
             # (a table's far side is as good as its near side); a planar base stays upright
             poses = [world[b] @ h @ rel.inverse() for h in turns]
-            out += [q for q in poses if upright(q)]
+            out += [q for q in poses if _upright(q)]
         return out
 
     def _sample_relative(self, a: str, b: str, region, n: int) -> list[Pose]:
@@ -153,23 +153,11 @@ class TargetSampler:
 
     def _base_seed(self, state: WorldState, gripper_pose: Pose, step=None) -> np.ndarray:
         """Joints with the base where the demos stood relative to the body the hand brings or
-        reaches (:meth:`_stand_pose`), so whole-body IK starts near a standing pose, not metres
-        away; the current joints when no learned region says where that is."""
-        stand = self._stand_pose(state, gripper_pose, step)
-        return np.array(state.joints, dtype=float) if stand is None else self._with_base(state.joints, stand)
-
-    def _stand_pose(self, state: WorldState, gripper_pose: Pose, step=None, heading: float | None = None
-                    ) -> Pose | None:
-        """A base pose where the demos stood relative to the body the hand brings or reaches
-        with the gripper at ``gripper_pose`` (a learned base-body region of the right height:
-        the can 85 cm in front at table height), or None. If ``step`` adds a relation of the
-        base to that body, its region is the one sampled (a can put on the counter: where the
-        demos stood putting cans there).
-
-        A body that looks the same from every side (an upright glass) says nothing of which
-        side the base stood on: the sample is one point of a circle around it. With ``heading``
-        (the yaw of a pose the drive would take anyway, facing the table) the stand is turned
-        about the body's axis to that yaw, rather than facing the glass from a random side."""
+        reaches (a learned base-body region of the right height: the can 85 cm in front at
+        table height), so whole-body IK starts near a standing pose, not metres away. If
+        ``step`` adds a relation of the base to that body, its region is the one sampled (a can
+        put on the counter: where the demos stood putting cans there)."""
+        q = np.array(state.joints, dtype=float)
         links = self._links(state)
         held = state.held.get(self.gripper)
         world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
@@ -178,34 +166,29 @@ class TargetSampler:
         else:
             movable = [o.name for o in self.view.objects if o.role == MOVABLE and o.name in world]
             if not movable:
-                return None
+                return q
             body = min(movable, key=lambda n: np.linalg.norm(np.subtract(world[n].position, gripper_pose.position)))
             target = world[body]
         base = next((n for n in links if n != self.gripper and n in self.view.vocabulary.index), None)
         if base is None:
-            return None
+            return q
         types = (self.view.objects[self.view.index(base)].type, self.view.objects[self.view.index(body)].type)
         regions = [r for r in self.view.model.regions.get(types, ()) if r.channel < 0]
         named = [self._region_atom(a.predicate.name, base, body) for a in (step.add_effects if step else ())
                  if [self._body[o.name] for o in a.objects] == [base, body]]
         named = [r for r in named if r is not None]
         if not regions and not named:
-            return None
+            return q
         region = named[0] if named else min(regions, key=lambda r: abs(float(r.centroid[2]) - target.position[2]))
-        stand = target @ self._sample_relative(base, body, region, 1)[0].inverse()
-        ob = self.view.objects[self.view.index(body)]
-        if heading is not None and ob.symmetry_axis == "z" and not ob.symmetry_order and upright(target):
-            pivot = Pose(tuple(target.position))
-            turn = Pose.normalized((0.0, 0.0, 0.0), quat_from_axis_angle(np.array([0.0, 0.0, 1.0]),
-                                                                         heading - yaw_of(stand)))
-            stand = pivot @ turn @ pivot.inverse() @ stand
-        return stand
+        return self._with_base(q, target @ self._sample_relative(base, body, region, 1)[0].inverse())
 
     def _with_base(self, q: np.ndarray, pose: Pose) -> np.ndarray:
         """``q`` with the base joints (x, y, yaw) of a planar base standing at ``pose``."""
         q = np.array(q, dtype=float)
+        x, y, z, w = pose.quaternion
         names = list(self.backend.joint_names)
-        for name, value in zip(self._base_joints(), (pose.position[0], pose.position[1], yaw_of(pose))):
+        for name, value in zip(self._base_joints(), (pose.position[0], pose.position[1],
+                                                     float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))))):
             q[names.index(name)] = value
         return q
 
@@ -383,13 +366,7 @@ class TargetSampler:
         return out
 
 
-def yaw_of(pose: Pose) -> float:
-    """The heading (rotation about world z) of ``pose``."""
-    x, y, z, w = pose.quaternion
-    return float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
-
-
-def upright(pose: Pose, tolerance: float = 0.1) -> bool:
+def _upright(pose: Pose, tolerance: float = 0.1) -> bool:
     """Is the pose's z axis near the world's (a planar base can only stand so; the drive keeps
     x, y and yaw, so a sampled tilt of a few degrees is harmless, a turned-over pose is not)?"""
     x, y, _, _ = pose.quaternion

@@ -131,20 +131,3 @@ LOOKAHEAD_EXPERT = {
     tolerance: 0.15
 """,
 }
-
-
-STAND_EXPERT = {
-    "domain.pddl": LOOKAHEAD_EXPERT["domain.pddl"].replace(
-        "(gripper_can_0 ?g - gripper ?c - can) (gripper_can_1 ?g - gripper ?c - can))",
-        "(gripper_can_0 ?g - gripper ?c - can) (gripper_can_1 ?g - gripper ?c - can)\n"
-        "  (base_can_0 ?b - base ?c - can) (base_can_1 ?b - base ?c - can))").replace(
-        " ; the open hand around a can", """ ; the hand off a can (a step that only leaves a region)
- (:action retreat
-  :parameters (?g - gripper ?c - can)
-  :precondition (and (gripper_can_1 ?g ?c))
-  :effect (and (gripper_can_0 ?g ?c) (not (gripper_can_1 ?g ?c))))
- ; the open hand around a can"""),
-    "expert.yaml": LOOKAHEAD_EXPERT["expert.yaml"] + BASE_CAN_IN_REACH,
-}
-"""LOOKAHEAD_EXPERT with where the base stood reaching a can (``base_can_1``) and a step that
-only leaves a region."""

@@ -3,9 +3,8 @@ import numpy as np
 import pytest
 
 from lamp_pddl.solve.refine import RefineConfig, Refiner
-from lamp_pddl.solve.targets import yaw_of
 
-from hand_models import LOOKAHEAD_EXPERT, STAND_EXPERT, cafe_two_cans  # noqa: E402
+from hand_models import LOOKAHEAD_EXPERT, cafe_two_cans  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -86,51 +85,3 @@ def test_a_whole_body_pose_is_judged_on_the_abstraction_before_any_motion(table_
     assert refiner._whole_body_holds(approach, state, q, {("base_table_1", ("base", "table2"))})
     assert not refiner._whole_body_holds(approach, state, q, {("base_table_1", ("base", "table1"))})
     assert not refiner._whole_body_holds(approach, state, np.array(state.joints), set())  # hand not at the can
-
-
-@pytest.fixture(scope="module")
-def stand_model(tmp_path_factory):
-    b, view, task, domain, problem = cafe_two_cans(tmp_path_factory.mktemp("stand"), STAND_EXPERT)
-    objs = {o.name: o for o in problem.all_objects}
-
-    def step(name, *args):
-        return domain.operator_named(name).ground([objs[a] for a in args], domain.types)
-
-    return b, view, task, step
-
-
-def test_a_drive_looks_ahead_past_steps_that_only_leave_regions_and_not_past_a_drive(stand_model):
-    b, view, task, step = stand_model
-    refiner = Refiner(b, view, RefineConfig(seed=0))
-    approach, retreat, drive = step("approach", "gripper1", "can1"), step("retreat", "gripper1", "can2"), \
-        step("drive", "base1", "table2")
-    assert refiner._lookahead([approach], task.initial) == approach
-    assert refiner._lookahead([retreat, approach], task.initial) == approach
-    assert refiner._lookahead([drive, approach], task.initial) is None
-    assert refiner._lookahead([retreat, retreat, retreat, approach], task.initial) is None  # past lookahead_steps
-
-
-def test_a_drive_stands_first_where_the_demos_stood_for_the_next_target(stand_model):
-    # the drive's own region puts the base anywhere along any side of table2; the base-can
-    # region puts it where the arm reaches can1, so those stands reach it far more often
-    b, view, task, step = stand_model
-    drive, approach = step("drive", "base1", "table2"), step("approach", "gripper1", "can1")
-    refiner = Refiner(b, view, RefineConfig(seed=2))
-    state = task.initial
-    ahead = refiner._next_targets(approach, state)
-    _, targets = refiner._plan_step(drive, state)
-    # a can looks the same from every side: stands take the headings of the drive's samples
-    stands = refiner._stands_for(approach, state, ahead, [yaw_of(p) for p in targets])
-    assert all(abs(np.angle(np.exp(1j * (yaw_of(p) - yaw_of(t))))) < 1e-6 for p, t in zip(stands, targets))
-    stands = [p for p in stands if refiner._predicted(drive, state, p, "drive")]
-    assert len(stands) >= 4
-    own = [p for p in targets if refiner._predicted(drive, state, p, "drive")][: len(stands)]
-
-    def reached(poses):
-        return np.mean([refiner._reaches_next(approach, state, p, ahead) for p in poses])
-
-    assert reached(stands) > reached(own) and reached(stands) >= 0.5
-    # the first pose the drive tries stands where the demos stood for can1
-    first = next(refiner._ordered(drive, state, targets, "drive", set(), after=approach))
-    there = refiner._state_with_base(state, first)
-    assert ("base_can_1", ("base", "can1")) in view.abstract(there, b.forward_kinematics(np.array(there.joints)))

@@ -2,7 +2,7 @@
 import numpy as np
 
 from lamp_pddl.geometry import Pose, quat_from_axis_angle
-from lamp_pddl.solve.targets import TargetSampler, _interleave, upright
+from lamp_pddl.solve.targets import TargetSampler, _interleave, _upright
 
 
 def test_interleave_takes_each_list_in_turn():
@@ -30,10 +30,10 @@ def test_samples_without_equivalent_turns_keep_their_order():
 
 
 def test_upright_accepts_a_yawed_or_slightly_tilted_base_but_not_a_turned_over_one():
-    assert upright(_turned(1.3, axis=(0, 0, 1)))
-    assert upright(_turned(0.1))
-    assert not upright(_turned(np.pi))
-    assert not upright(_turned(np.pi / 2, axis=(0, 1, 0)))
+    assert _upright(_turned(1.3, axis=(0, 0, 1)))
+    assert _upright(_turned(0.1))
+    assert not _upright(_turned(np.pi))
+    assert not _upright(_turned(np.pi / 2, axis=(0, 1, 0)))
 
 
 def test_a_held_body_placed_relative_to_a_symmetric_one_is_tried_on_every_side_of_it():
