@@ -59,10 +59,6 @@ CLEARANCE = 0.36
 """Drives keep the base centre this far (m) from furniture footprints, where they can."""
 APPROACH_YAW = 0.15
 """Largest turn (rad) of the approach direction away from the base's heading."""
-HEADING_NOISE = 0.08
-"""Largest turn (rad) of a parked base away from facing the edge squarely. A real base never
-parks exactly square; a demonstrator that does teaches base-surface regions with no spread in
-heading, which no whole-body reach (whose IK turns the base a little) can stay in."""
 CARRY_ARM = {"side": (0.311, 0.142, 0.016, -0.537, 2.356, 1.765, -0.735, 1.968),
              "rim": (0.342, 2.353, 0.469, 0.113, 2.356, 1.514, -1.252, -0.083)}
 """Torso + arm joints holding the object over the base footprint (found offline by IK and
@@ -138,19 +134,14 @@ def nearest_edge(surface: FixedObject, xy: np.ndarray) -> tuple[np.ndarray, floa
 
 
 def base_candidate(surface: FixedObject, xy: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """A base pose (x, y, yaw) facing the edge nearest ``xy`` (up to :data:`HEADING_NOISE`
-    off square), with ``xy`` within reach."""
+    """A base pose (x, y, yaw) facing the edge nearest ``xy``, with ``xy`` within reach."""
     normal, depth = nearest_edge(surface, xy)
     reach = max(float(rng.uniform(*REACH)), depth + MIN_STAND)
     lateral = float(rng.uniform(*LATERAL))
     fwd = -normal
     left = np.array([-fwd[1], fwd[0]])
     base = np.asarray(xy, float) - reach * fwd - lateral * left
-    square = float(np.arctan2(fwd[1], fwd[0]))
-    turn = float(rng.uniform(-HEADING_NOISE, HEADING_NOISE))
-    # facing -x the heading is +-pi, the yaw joint's limit: turn away from it, never past it
-    yaw = square + turn if abs(square + turn) <= np.pi else square - turn
-    return np.array([base[0], base[1], yaw])
+    return np.array([base[0], base[1], float(np.arctan2(fwd[1], fwd[0]))])
 
 
 class TiagoScript:
@@ -294,5 +285,5 @@ def pick_and_place(demo, obj: str, source: FixedObject, target: FixedObject, tar
          if park is not None else [])
 
 
-__all__ = ["BASE_JOINTS", "CARRY_ARM", "Grasp", "HEADING_NOISE", "TiagoScript", "base_candidate", "nearest_edge",
-           "pick_and_place", "pick_poses", "place_poses", "spot_on", "surface_top"]
+__all__ = ["BASE_JOINTS", "CARRY_ARM", "Grasp", "TiagoScript", "base_candidate", "nearest_edge", "pick_and_place",
+           "pick_poses", "place_poses", "spot_on", "surface_top"]

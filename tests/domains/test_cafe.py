@@ -10,8 +10,7 @@ from lamp_pddl.demos import DemoConfig, generate_dataset
 from lamp_pddl.domains import get_domain
 from lamp_pddl.domains.base import ScriptedDemo
 from lamp_pddl.domains.cafe.route import route
-from lamp_pddl.domains.cafe.tiago import (CARRY_ARM, HEADING_NOISE, Grasp, TiagoScript, base_candidate,
-                                         nearest_edge, pick_poses)
+from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp, TiagoScript, pick_poses
 from lamp_pddl.errors import IKFailure
 from lamp_pddl.registry import create_backend
 from lamp_pddl.support import check_support
@@ -89,22 +88,6 @@ def test_test_task_sizes_are_checked():
         DOMAIN.test_task(4, 1)
     with pytest.raises(ValueError):
         DOMAIN.test_task(100, 2)
-
-
-def test_parked_bases_face_the_edge_with_some_spread_in_heading():
-    """Every side of a surface: the heading is within HEADING_NOISE of square to the edge, never
-    past the yaw joint's +-pi (facing -x), and spread (a base parked exactly square teaches a
-    region with no spread in heading)."""
-    surface = next(f for f in DOMAIN.training_scene().fixed if f.spec.shape.size[2] > 0.5)
-    c, half = np.array(surface.pose.position[:2]), np.array(surface.spec.shape.size[:2]) / 2
-    rng = np.random.default_rng(0)
-    for xy in (c + [half[0] - 0.1, 0.0], c - [half[0] - 0.1, 0.0], c + [0.0, half[1] - 0.1], c - [0.0, half[1] - 0.1]):
-        normal, _ = nearest_edge(surface, xy)
-        square = np.arctan2(-normal[1], -normal[0])
-        yaws = np.array([base_candidate(surface, xy, rng)[2] for _ in range(200)])
-        off = np.angle(np.exp(1j * (yaws - square)))
-        assert np.all(np.abs(yaws) <= np.pi) and np.all(np.abs(off) <= HEADING_NOISE + 1e-12)
-        assert off.std() > HEADING_NOISE / 6
 
 
 def test_route_goes_around_footprints():
