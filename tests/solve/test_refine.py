@@ -1,13 +1,19 @@
 """Refiner bookkeeping on the packing expert model: what later steps need, and divergence detection."""
+import tempfile
+from pathlib import Path
+
 import numpy as np
 import pytest
-from hand_models import CAFE_EXPERT, REACH_EXPERT, cafe_two_cans, load_hand_model, packing_scene
 
 from lamp_pddl.domains import get_domain
+from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp
 from lamp_pddl.expert import load_any_model
 from lamp_pddl.registry import create_backend
+from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
-from lamp_pddl.solve.refine import Refiner
+from lamp_pddl.solve.refine import RefineConfig, Refiner
+
+from hand_models import CAFE_EXPERT, REACH_EXPERT, cafe_two_cans, load_hand_model, packing_scene  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -59,8 +65,6 @@ def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path, object_in_hand
     # a learned placement need not say where the base must stand (no demo-supported region of
     # the base at every surface); the refiner then drives the base to where whole-body IK puts
     # it, with the arm as it is, and moves the arm from there
-    from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp
-
     model = load_hand_model(tmp_path, CAFE_EXPERT)
     cafe = get_domain("cafe")
     task = cafe.training_task(np.random.default_rng(0))
@@ -96,8 +100,6 @@ def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path, object_in_hand
 def test_a_placement_followed_by_a_release_must_leave_the_hand_where_the_release_adds_hold(setup):
     # the release moves nothing, so its effects (the open hand at the can) are checked on the
     # placement's candidate poses, with the hand emptied
-    from lamp_pddl.scene import WorldState
-
     refiner, task, plan = setup
     s = task.initial
     holding = WorldState(s.poses, s.joints, {**s.held, refiner.gripper: "can1"})
@@ -109,11 +111,6 @@ def test_a_placement_followed_by_a_release_must_leave_the_hand_where_the_release
 def test_a_step_whose_result_breaks_the_rest_of_the_plan_is_sampled_again_before_it_is_reported():
     # "compare" needs both cans in reach at once (2.7 m apart, no base pose does it): every
     # drive to can1 diverges, so the drive is tried 1 + divergence_retries times, then reported
-    import tempfile
-    from pathlib import Path
-
-    from lamp_pddl.solve.refine import RefineConfig
-
     b, view, task, domain, problem = cafe_two_cans(Path(tempfile.mkdtemp()), REACH_EXPERT)
     objs = {o.name: o for o in problem.all_objects}
     plan = [domain.operator_named("drive").ground([objs["base1"], objs["can1"]], domain.types),
