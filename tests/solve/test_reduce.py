@@ -42,3 +42,44 @@ def test_a_repeated_visit_is_dropped_but_the_order_kept():
     for step in out:
         state = step.apply(state)
     assert goal <= state
+
+
+def _naive(plan, init, goal):
+    """The elimination replayed from ``init`` on every try (what reduce_plan computes faster)."""
+    plan = list(plan)
+    i = 0
+    while i < len(plan):
+        state, kept = init, []
+        for j, step in enumerate(plan):
+            if j != i and step.applicable(state):
+                state = step.apply(state, check=False)
+                kept.append(step)
+        if goal <= state:
+            plan = kept
+        else:
+            i += 1
+    return plan
+
+
+def test_reusing_the_states_before_the_dropped_step_gives_the_replayed_result():
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    names = sorted(P)
+    # looking around changes nothing a later step needs: it goes alone, unlike a drive
+    look = LiftedOperator("look", (R, A), {AT(R, A)}, {SEEN(A)}, set())
+    for _ in range(200):
+        here, plan = "hall", []
+        for _ in range(int(rng.integers(1, 12))):
+            if rng.random() < 0.3:
+                plan.append(look.ground((ROB, P[here])))
+                continue
+            there = [n for n in names if n != here][int(rng.integers(len(names) - 1))]
+            plan.append(drive(here, there))
+            here = there
+        seen = {SEEN(P[names[int(k)]]) for k in rng.integers(len(names), size=int(rng.integers(0, 3)))}
+        state = INIT
+        for step in plan:
+            state = step.apply(state)
+        goal = frozenset({AT(ROB, P[here])} | (seen & state))
+        assert reduce_plan(plan, INIT, goal) == _naive(plan, INIT, goal)
