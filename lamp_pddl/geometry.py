@@ -173,6 +173,25 @@ def compose_arrays(pa, qa, pb, qb) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(pa, float) + quat_rotate(qa, pb), quat_multiply(qa, qb)
 
 
+def _rotate_floats(q, v) -> tuple[float, float, float]:
+    """:func:`quat_rotate` of one vector in plain floats, the same operations in the same order
+    (so the same numbers): numpy's per-call overhead made one pose product cost 60 us."""
+    ux, uy, uz, w = q
+    vx, vy, vz = v
+    tx, ty, tz = 2.0 * (uy * vz - uz * vy), 2.0 * (uz * vx - ux * vz), 2.0 * (ux * vy - uy * vx)
+    return (vx + w * tx + (uy * tz - uz * ty), vy + w * ty + (uz * tx - ux * tz), vz + w * tz + (ux * ty - uy * tx))
+
+
+def _compose_floats(pa, qa, pb, qb) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """:func:`compose_arrays` of one pair of poses in plain floats (same numbers)."""
+    r = _rotate_floats(qa, pb)
+    ax, ay, az, aw = qa
+    bx, by, bz, bw = qb
+    return (pa[0] + r[0], pa[1] + r[1], pa[2] + r[2]), (
+        aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
+
+
 def inverse_arrays(p, q) -> tuple[np.ndarray, np.ndarray]:
     qi = quat_conjugate(q)
     return -quat_rotate(qi, p), qi
@@ -263,7 +282,9 @@ class Pose:
         if norm < 1e-9:
             raise InputError("quaternion", "zero quaternion", "give a non-zero (x, y, z, w)")
         q = tuple(x / norm for x in q)  # quat_canonical, in plain floats (the same numbers)
-        return Pose(tuple(position), tuple(-x for x in q) if q[3] < 0.0 else q)
+        p = finite_vector(tuple(position.tolist()) if isinstance(position, np.ndarray) and position.ndim == 1
+                          else tuple(position), 3, "position")
+        return Pose._checked(p, tuple(-x for x in q) if q[3] < 0.0 else q)  # checked above
 
     @staticmethod
     def from_xyz_rpy(x=0.0, y=0.0, z=0.0, roll=0.0, pitch=0.0, yaw=0.0) -> "Pose":
@@ -291,12 +312,12 @@ class Pose:
 
     # algebra ------------------------------------------------------------------------
     def __matmul__(self, other: "Pose") -> "Pose":
-        p, q = compose_arrays(self.position, self.quaternion, other.position, other.quaternion)
-        return Pose.normalized(p, q)
+        return Pose.normalized(*_compose_floats(self.position, self.quaternion, other.position, other.quaternion))
 
     def inverse(self) -> "Pose":
-        p, q = inverse_arrays(np.array(self.position), np.array(self.quaternion))
-        return Pose.normalized(p, q)
+        x, y, z, w = self.quaternion
+        qi = (-x, -y, -z, w)
+        return Pose.normalized(tuple(-v for v in _rotate_floats(qi, self.position)), qi)
 
     def relative(self, other: "Pose") -> "Pose":
         """Pose of ``other`` in this pose's frame: ``inv(self) @ other``."""

@@ -449,3 +449,15 @@ def test_distance():
     assert da == pytest.approx(0.5, abs=1e-9)
     assert not a.is_close(b)
     assert a.is_close(Pose((1e-7, 0, 0), (0, 0, 0, 1)))
+
+
+def test_pose_product_and_inverse_in_floats_give_the_array_functions_numbers():
+    from lamp_pddl.geometry import compose_arrays, inverse_arrays
+
+    rng = np.random.default_rng(7)
+    for _ in range(500):
+        a = Pose.normalized(rng.normal(size=3) * 3, rng.normal(size=4))
+        b = Pose.normalized(rng.normal(size=3), rng.normal(size=4))
+        assert a @ b == Pose.normalized(*compose_arrays(a.position, a.quaternion, b.position, b.quaternion))
+        assert a.inverse() == Pose.normalized(*inverse_arrays(np.array(a.position), np.array(a.quaternion)))
+        assert all(type(x) is float for x in (a @ b).position + a.inverse().quaternion)
