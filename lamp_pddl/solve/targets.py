@@ -301,24 +301,9 @@ class TargetSampler:
         probes = np.array([r.position for r in self._sample_relative(a, b, region, 192)])
         centre = probes.mean(axis=0)
         probes = probes[np.argsort(-np.linalg.norm(probes[:, :2] - centre[:2], axis=1))]
-        clear, tall = 2.0 * ob.radius, 2.0 * ob.half_extents[2]
-
-        def apart(p, q):  # (P,), True where p[i] and q do not overlap
-            return (np.linalg.norm(p[:, :2] - q[None, :2], axis=1) >= clear) | (np.abs(p[:, 2] - q[2]) >= tall)
-
-        base_free = np.ones(len(probes), dtype=bool)
-        for o in occupied:
-            base_free &= apart(probes, o)
-        scores = []
-        for r in rels:
-            c = np.array(r.position)
-            free = base_free & apart(probes, c)
-            count = 0
-            for i in np.flatnonzero(free):
-                if free[i]:
-                    count += 1
-                    free &= apart(probes, probes[i])
-            scores.append((count, float(np.linalg.norm(c[:2] - centre[:2]))))
+        cands = np.array([r.position for r in rels]).reshape(-1, 3)
+        counts = room_counts(probes, occupied, cands, 2.0 * ob.radius, 2.0 * ob.half_extents[2])
+        scores = [(n, float(np.linalg.norm(c[:2] - centre[:2]))) for n, c in zip(counts, cands)]
         order = sorted(range(len(rels)), key=lambda i: (-scores[i][0], -scores[i][1], i))
         return [rels[i] for i in order]
 
@@ -371,6 +356,33 @@ def _upright(pose: Pose, tolerance: float = 0.1) -> bool:
     x, y and yaw, so a sampled tilt of a few degrees is harmless, a turned-over pose is not)?"""
     x, y, _, _ = pose.quaternion
     return 1.0 - 2.0 * (x * x + y * y) > 1.0 - tolerance
+
+
+def room_counts(probes: np.ndarray, occupied: np.ndarray, candidates: np.ndarray, clear: float,
+                tall: float) -> list[int]:
+    """Per candidate position, how many more bodies fit among ``probes`` (in their order, each
+    kept when it overlaps neither the candidate, an ``occupied`` position nor a probe kept
+    before it). Two positions overlap when closer than ``clear`` in the plane and ``tall`` in
+    height. Greedy packing on bitsets: a candidate costs one step per body placed, not one
+    numpy pass per probe (0.3 s per Cafe placement's 256 candidates before)."""
+    def apart(p, q):  # (len(p), len(q)): True where p[i] and q[j] do not overlap
+        return (np.linalg.norm(p[:, None, :2] - q[None, :, :2], axis=-1) >= clear) | (
+            np.abs(p[:, None, 2] - q[None, :, 2]) >= tall)
+
+    def masks(rows):  # each boolean row as an int, bit i for column i
+        return [int.from_bytes(r.tobytes(), "little") for r in np.packbits(rows, axis=1, bitorder="little")]
+
+    probes, occupied, candidates = (np.asarray(x, float).reshape(-1, 3) for x in (probes, occupied, candidates))
+    base_free = apart(probes, occupied).all(axis=1)
+    clear_of = masks(apart(probes, probes))  # probe i clears its own bit too: it overlaps itself
+    out = []
+    for free in masks(apart(candidates, probes) & base_free[None, :]):
+        count = 0
+        while free:
+            count += 1
+            free &= clear_of[(free & -free).bit_length() - 1]
+        out.append(count)
+    return out
 
 
 def _interleave(lists: list[list]) -> list:
