@@ -41,18 +41,7 @@ class EffectPredictor:
         """
         base_links = dict(self._links(state))
         held = state.held.get(self.gripper)
-        grasp = base_links[self.gripper].inverse() @ state.poses[held] if held else None
-        worlds = []
-        for pose in targets:
-            links = dict(base_links)
-            if kind == "drive":
-                links = self._base_moved(links, pose)
-            else:
-                links[self.gripper] = pose
-            poses = dict(state.poses)
-            if held:
-                poses[held] = links[self.gripper] @ grasp
-            worlds.append((WorldState(poses, state.joints, state.held), links))
+        worlds = self._predicted_worlds(state, targets, kind, base_links)
         moved = {n for n in base_links if n in self.view.vocabulary.index} | ({held} if held else set())
         skip = {n for n in base_links if n != self.gripper} if base_free else set()
 
@@ -72,6 +61,26 @@ class EffectPredictor:
             self._then[0] += len(ask)
             self._then[1] += sum(out[k] for k in ask)
         return out
+
+    def _predicted_worlds(self, state: WorldState, targets: list[Pose], kind: str,
+                          base_links: dict[str, Pose] | None = None) -> list[tuple[WorldState, dict[str, Pose]]]:
+        """Per target, the world with the gripper (or, for a drive, the base with the arm as it
+        is) moved there and the held body carried along: what the step would leave, no motion."""
+        base_links = dict(base_links or self._links(state))
+        held = state.held.get(self.gripper)
+        grasp = base_links[self.gripper].inverse() @ state.poses[held] if held else None
+        worlds = []
+        for pose in targets:
+            links = dict(base_links)
+            if kind == "drive":
+                links = self._base_moved(links, pose)
+            else:
+                links[self.gripper] = pose
+            poses = dict(state.poses)
+            if held:
+                poses[held] = links[self.gripper] @ grasp
+            worlds.append((WorldState(poses, state.joints, state.held), links))
+        return worlds
 
     def _predicted_iter(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
                         base_free: bool = False, then=()) -> Iterator[Pose]:

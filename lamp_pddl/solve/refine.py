@@ -296,13 +296,21 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         bodies = [self._body[o.name] for o in step.objects]
         if self._keep_reachable(step, state, keep):
             return None  # some base pose would do it: the model is not wrong, this try was unlucky
-        for pose in self._ordered(step, state, targets, "drive", set(), after=after):
+        held = state.held.get(self.gripper)
+        poses = list(self._ordered(step, state, targets, "drive", set(), after=after))
+        # a pose whose predicted loss (the base moved there, no motion) does not lift cannot be
+        # taken whatever the motion: skip it before planning one (a Cafe drive tried all 86
+        # candidates, 6 s, to learn that)
+        predicted = self.view.abstract_many(self._predicted_worlds(state, poses, "drive"))
+        for pose, guess in zip(poses, predicted):
+            if liftable(bodies, set(keep) - guess, held) is None:
+                continue
             if self._out_of_time():
                 return None
             seg = self._drive(pose)
             atoms = self.view.abstract(seg.states[-1], seg.links[-1]) if seg is not None else None
             if atoms is not None and self._holds(step, atoms):
-                items = liftable(bodies, set(keep) - atoms, state.held.get(self.gripper))
+                items = liftable(bodies, set(keep) - atoms, held)
                 if items is not None:
                     self.observed = (step, items)
                     return seg

@@ -110,3 +110,23 @@ def test_a_whole_body_reach_can_start_where_the_base_keeps_what_later_steps_need
     q_far = refiner._kept_base_seed(task.initial, keep, far)
     assert np.hypot(*(q_far[:2] - far[:2])) <= np.hypot(*(q[:2] - far[:2])) + 1e-9
     assert refiner._kept_base_seed(task.initial, set(), here) is None
+
+
+def test_a_drive_whose_predicted_loss_cannot_lift_plans_no_motion(reach, monkeypatch):
+    b, view, task, domain, problem = reach
+    objs = {o.name: o for o in problem.all_objects}
+    to_can2 = domain.operator_named("drive").ground([objs["base1"], objs["can2"]], domain.types)
+    refiner = Refiner(b, view)
+    kind, targets = refiner._plan_step(to_can2, task.initial, set())
+    assert kind == "drive" and targets
+    drives = []
+    real = refiner._drive
+    monkeypatch.setattr(refiner, "_drive", lambda pose: drives.append(pose) or real(pose))
+    # "can2 out of reach" is what the drive's own effect deletes: no pose keeps it, and a
+    # relation between two of the step's objects never lifts, so no drive is worth planning
+    keep = {("base_can_0", ("base", "can2"))}
+    assert refiner._drive_losing(to_can2, task.initial, targets, keep) is None
+    assert drives == []
+    # losing can1 (not a step object) lifts: a drive is planned and taken
+    seg = refiner._drive_losing(to_can2, task.initial, targets, {("base_can_1", ("base", "can1"))})
+    assert seg is not None and drives and refiner.observed == (to_can2, (("base_can_1", 0, 0),))
