@@ -166,32 +166,28 @@ class Vocabulary:
 
     def decode(self, code: np.ndarray) -> frozenset[Atom]:
         """The set of ground atoms a code row stands for."""
-        names = [o.name for o in self.objects]
-        atoms: set[Atom] = set()
-        c = 0
-        for pv in self.pairs:
-            for i, j in pv.table.pairs:
-                atoms.add((relation_name(pv.table.types, int(code[c])), (names[i], names[j])))
-                c += 1
-        for pv in self.pairs:
-            if not self._has_free(pv):
-                continue
-            prim = sorted({i for i, _ in pv.table.pairs})
-            for a in prim:
-                for k in range(1, len(pv.regions) + 1):
-                    if code[c]:
-                        atoms.add((free_name(pv.table.types, k), (names[a],)))
-                    c += 1
-        for pv in self.holding:
-            for i, j in pv.table.pairs:
-                if code[c]:
-                    atoms.add((holding_name(pv.table.types), (names[i], names[j])))
-                c += 1
-        for i in self.empty_grippers:
-            if code[c]:
-                atoms.add((empty_name(self.objects[i].type), (names[i],)))
-            c += 1
+        relations, flags = self._columns()
+        values = np.asarray(code).tolist()
+        atoms = {(names[v], args) for (names, args), v in zip(relations, values)}
+        atoms.update(flags[c] for c in np.flatnonzero(np.asarray(code)[len(relations):]).tolist())
         return frozenset(atoms)
+
+    def _columns(self) -> tuple[list[tuple[tuple[str, ...], tuple[str, str]]], list[Atom]]:
+        """The code's layout (:meth:`codes`), built once: per region-label column the relation
+        name of each label and the pair's bodies; per flag column (free, holding, empty) its
+        atom. Decoding is then a lookup per column: a 16-can Cafe state has 600 columns, and
+        naming each atom afresh was a tenth of a solve."""
+        if getattr(self, "_layout", None) is None:
+            names = [o.name for o in self.objects]
+            relations = [(tuple(relation_name(pv.table.types, k) for k in range(len(pv.regions) + 1)),
+                          (names[i], names[j])) for pv in self.pairs for i, j in pv.table.pairs]
+            flags = [(free_name(pv.table.types, k), (names[a],)) for pv in self.pairs if self._has_free(pv)
+                     for a in sorted({i for i, _ in pv.table.pairs}) for k in range(1, len(pv.regions) + 1)]
+            flags += [(holding_name(pv.table.types), (names[i], names[j])) for pv in self.holding
+                      for i, j in pv.table.pairs]
+            flags += [(empty_name(self.objects[i].type), (names[i],)) for i in self.empty_grippers]
+            self._layout = (relations, flags)
+        return self._layout
 
     def abstract(self, poses: np.ndarray, held: np.ndarray) -> tuple[np.ndarray, list[frozenset[Atom]]]:
         """Steps where the abstract state changes (the first step included) and those states."""

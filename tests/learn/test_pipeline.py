@@ -200,3 +200,29 @@ def test_demo_ids_choose_exactly_the_demos_read(packing):
     assert model.config["demo_ids"] == sorted(ids)
     with pytest.raises(InputError, match="demo 40 is not in the dataset"):
         learn(packing, LearnConfig(demo_ids=(1, 40)))
+
+
+def test_decoding_a_code_by_its_layout_names_every_column_as_codes_lays_them_out(packing, packing_model):
+    """Decode against naming each column afresh: labels per pair, then free, holding, empty flags."""
+    from lamp_pddl.dataset import Dataset
+    from lamp_pddl.learn.objects import learner_objects
+    from lamp_pddl.learn.relations import empty_name, free_name, holding_name, relation_name
+
+    m = load_model(packing_model)
+    manifest = Dataset.open(packing).manifest
+    objs = learner_objects(manifest.scene, tuple(f for f in manifest.link_frames if f in m.types), "scene")
+    v = m.vocabulary(objs, manifest.grippers)
+    names = [o.name for o in objs]
+    columns = [(pv, i, j) for pv in v.pairs for i, j in pv.table.pairs]
+    flags = [(free_name(pv.table.types, k), (names[a],)) for pv in v.pairs if v._has_free(pv)
+             for a in sorted({i for i, _ in pv.table.pairs}) for k in range(1, len(pv.regions) + 1)]
+    flags += [(holding_name(pv.table.types), (names[i], names[j])) for pv in v.holding for i, j in pv.table.pairs]
+    flags += [(empty_name(objs[i].type), (names[i],)) for i in v.empty_grippers]
+    assert flags and v.holding and v.empty_grippers  # every kind of column is exercised
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        labels = [int(rng.integers(0, len(pv.regions) + 1)) for pv, _, _ in columns]
+        on = rng.integers(0, 2, len(flags))
+        want = {(relation_name(pv.table.types, k), (names[i], names[j])) for (pv, i, j), k in zip(columns, labels)}
+        want |= {f for f, b in zip(flags, on) if b}
+        assert v.decode(np.array(labels + on.tolist(), np.int16)) == want
