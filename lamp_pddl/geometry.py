@@ -287,6 +287,18 @@ class Pose:
         return Pose._checked(p, tuple(-x for x in q) if q[3] < 0.0 else q)  # checked above
 
     @staticmethod
+    def _unit(p: tuple[float, float, float], q: tuple[float, float, float, float]) -> "Pose":
+        """:meth:`normalized` of plain-float tuples (pose algebra's results), with the same
+        numbers and fewer steps; anything non-finite or degenerate goes through
+        :meth:`normalized` for its error."""
+        x, y, z, w = q
+        norm = math.sqrt(x * x + y * y + z * z + w * w)
+        if not 1e-9 <= norm < math.inf or not all(map(math.isfinite, p)):
+            return Pose.normalized(p, q)
+        x, y, z, w = x / norm, y / norm, z / norm, w / norm
+        return Pose._checked(p, (-x, -y, -z, -w) if w < 0.0 else (x, y, z, w))
+
+    @staticmethod
     def from_xyz_rpy(x=0.0, y=0.0, z=0.0, roll=0.0, pitch=0.0, yaw=0.0) -> "Pose":
         return Pose((x, y, z), tuple(quat_from_rpy(roll, pitch, yaw).tolist()))
 
@@ -312,12 +324,12 @@ class Pose:
 
     # algebra ------------------------------------------------------------------------
     def __matmul__(self, other: "Pose") -> "Pose":
-        return Pose.normalized(*_compose_floats(self.position, self.quaternion, other.position, other.quaternion))
+        return Pose._unit(*_compose_floats(self.position, self.quaternion, other.position, other.quaternion))
 
     def inverse(self) -> "Pose":
         x, y, z, w = self.quaternion
         qi = (-x, -y, -z, w)
-        return Pose.normalized(tuple(-v for v in _rotate_floats(qi, self.position)), qi)
+        return Pose._unit(tuple(-v for v in _rotate_floats(qi, self.position)), qi)
 
     def relative(self, other: "Pose") -> "Pose":
         """Pose of ``other`` in this pose's frame: ``inv(self) @ other``."""
