@@ -201,14 +201,16 @@ class TargetSampler:
         names = list(self.backend.joint_names)
         index = [names.index(n) for n in self._base_joints()]
         links, keep = self._links(state), set(keep)
-        best, best_d = None, np.inf
-        for pose in poses[: 4 * self.cfg.candidates]:
-            q = self._with_base(state.joints, pose)
-            d = float(np.hypot(*(q[index[:2]] - near[index[:2]])))
-            if d < best_d and keep <= self.view.abstract(state, self._base_moved(links, pose)) \
-                    and not self.backend.config_collides(q):
-                best, best_d = q, d
-        return best
+        poses = poses[: 4 * self.cfg.candidates]
+        qs = [self._with_base(state.joints, pose) for pose in poses]
+        # one classifier pass for all candidates (one each cost 10 ms on a Dinner scene), then
+        # the nearest that keeps ``keep`` and is free (the first of equally near ones)
+        atoms = self.view.abstract_many([(state, self._base_moved(links, pose)) for pose in poses])
+        dist = [float(np.hypot(*(q[index[:2]] - near[index[:2]]))) for q in qs]
+        for i in sorted(range(len(qs)), key=dist.__getitem__):
+            if keep <= atoms[i] and not self.backend.config_collides(qs[i]):
+                return qs[i]
+        return None
 
     def _base_moved(self, links: dict[str, Pose], pose: Pose) -> dict[str, Pose]:
         """``links`` with the base at ``pose`` and the gripper carried along (the arm as it is)."""

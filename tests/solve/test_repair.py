@@ -6,6 +6,7 @@ from lamp_pddl.pddl.structs import Problem
 from lamp_pddl.solve.planners import OneshotPlanner
 from lamp_pddl.solve.refine import Refiner
 from lamp_pddl.solve.repair import describe, liftable, resets_for, with_resets
+from lamp_pddl.solve.targets import _interleave
 from lamp_pddl.solve.relaxation import relax
 
 from hand_models import REACH_EXPERT, cafe_two_cans  # noqa: E402
@@ -110,6 +111,22 @@ def test_a_whole_body_reach_can_start_where_the_base_keeps_what_later_steps_need
     q_far = refiner._kept_base_seed(task.initial, keep, far)
     assert np.hypot(*(q_far[:2] - far[:2])) <= np.hypot(*(q[:2] - far[:2])) + 1e-9
     assert refiner._kept_base_seed(task.initial, set(), here) is None
+    # the same choice as checking the candidates one by one in their order, keeping a nearer one
+    seen = []
+    sample = refiner._base_targets
+    refiner._base_targets = lambda *a: seen.append(sample(*a)) or seen[-1]
+    links = b.forward_kinematics(here)
+    for near in (here, far):
+        seen.clear()
+        q = refiner._kept_base_seed(task.initial, keep, near)
+        best, best_d = None, np.inf
+        for pose in _interleave(seen)[: 4 * refiner.cfg.candidates]:
+            cand = refiner._with_base(task.initial.joints, pose)
+            d = float(np.hypot(*(cand[:2] - near[:2])))
+            if d < best_d and keep <= view.abstract(task.initial, refiner._base_moved(links, pose)) \
+                    and not b.config_collides(cand):
+                best, best_d = cand, d
+        assert best is not None and np.array_equal(q, best)
 
 
 def test_a_drive_whose_predicted_loss_cannot_lift_plans_no_motion(reach, monkeypatch):
