@@ -77,6 +77,7 @@ class Vocabulary:
                                             for i, _ in pv.table.pairs if objects[i].type in empty}))
         """Indices of the grippers with an ``empty_t`` relation."""
         self.index = {o.name: i for i, o in enumerate(objects)}
+        self._layout = None  # built by _columns on the first decode
 
     # ------------------------------------------------------------------ names
     def predicates(self) -> list[tuple[str, tuple[str, ...]]]:
@@ -168,6 +169,9 @@ class Vocabulary:
         """The set of ground atoms a code row stands for."""
         relations, flags = self._columns()
         values = np.asarray(code).tolist()
+        if len(values) != len(relations) + len(flags):
+            raise ValueError(f"a code row of this vocabulary has {len(relations) + len(flags)} columns, "
+                             f"not {len(values)}: it was made by another vocabulary")
         atoms = {(names[v], args) for (names, args), v in zip(relations, values)}
         atoms.update(flags[c] for c in np.flatnonzero(np.asarray(code)[len(relations):]).tolist())
         return frozenset(atoms)
@@ -177,7 +181,7 @@ class Vocabulary:
         name of each label and the pair's bodies; per flag column (free, holding, empty) its
         atom. Decoding is then a lookup per column: a 16-can Cafe state has 600 columns, and
         naming each atom afresh was a tenth of a solve."""
-        if getattr(self, "_layout", None) is None:
+        if self._layout is None:
             names = [o.name for o in self.objects]
             relations = [(tuple(relation_name(pv.table.types, k) for k in range(len(pv.regions) + 1)),
                           (names[i], names[j])) for pv in self.pairs for i, j in pv.table.pairs]

@@ -226,3 +226,5 @@ def test_decoding_a_code_by_its_layout_names_every_column_as_codes_lays_them_out
         want = {(relation_name(pv.table.types, k), (names[i], names[j])) for (pv, i, j), k in zip(columns, labels)}
         want |= {f for f, b in zip(flags, on) if b}
         assert v.decode(np.array(labels + on.tolist(), np.int16)) == want
+    with pytest.raises(ValueError, match="another vocabulary"):
+        v.decode(np.zeros(len(columns) + len(flags) + 1, np.int16))
