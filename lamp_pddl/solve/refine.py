@@ -241,6 +241,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         # in separate steps, and a junk tail of a forbid-iterative plan may still name them.
         keep = (later & self.view.abstract(state, self._links(state))) - self._named(step.delete_effects)
         held = state.held.get(self.gripper)
+        keep = self._carried_aside(keep, held)
         # a whole-body reach drives the base too: it must keep where the base stands relative to
         # other bodies, if a later step relies on it (the glass placed at the dining table, then
         # released there: the release needs the base still at the table), and what the model
@@ -287,6 +288,18 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
             self.stats.fail("abstraction after the step misses its effects")
             return None
         return seg
+
+    def _carried_aside(self, keep: set, held: str | None) -> set:
+        """``keep`` without where the carried body is relative to bodies that stay put.
+
+        It rides along, so no drive keeps "the can on the counter" for a later pick that the
+        plan thinks it can repeat (the learned drive does not say the can left). Such a drive
+        is taken, and the rest-of-plan check sends the solver to replan from where the can
+        really is; kept, every sample of a 16-can Cafe drive failed and the refiner
+        backtracked over the grasp before it for half a minute."""
+        if held is None:
+            return set(keep)
+        return {a for a in keep if held not in a[1] or not any(self._stays(b, held) for b in a[1])}
 
     def _drive_losing(self, step, state: WorldState, targets: list[Pose], keep: set, after=None) -> Segment | None:
         """A drive realising the step's own effects (the paper's acceptance) but losing some of

@@ -147,3 +147,15 @@ def test_a_drive_whose_predicted_loss_cannot_lift_plans_no_motion(reach, monkeyp
     # losing can1 (not a step object) lifts: a drive is planned and taken
     seg = refiner._drive_losing(to_can2, task.initial, targets, {("base_can_1", ("base", "can1"))})
     assert seg is not None and drives and refiner.observed == (to_can2, (("base_can_1", 0, 0),))
+
+
+def test_a_drive_need_not_keep_where_the_carried_body_is_relative_to_what_stays_put(reach):
+    b, view, task, domain, problem = reach
+    refiner = Refiner(b, view)
+    table = next(o.name for o in view.objects if o.type == "table")
+    keep = {("table_can_1", (table, "can1")), ("base_can_1", ("base", "can1")), ("base_can_1", ("base", "can2")),
+            ("gripper_can_1", ("gripper", "can1")), ("free_can_1", ("can1",)), ("table_can_1", (table, "can2"))}
+    # carrying can1: its place on the table goes (the can rides along); its relations to the
+    # robot's links, its own and the other can's stay
+    assert refiner._carried_aside(keep, "can1") == keep - {("table_can_1", (table, "can1"))}
+    assert refiner._carried_aside(keep, None) == keep
