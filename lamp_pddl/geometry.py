@@ -281,16 +281,15 @@ class Pose:
         norm = math.sqrt(sum(x * x for x in q))
         if norm < 1e-9:
             raise InputError("quaternion", "zero quaternion", "give a non-zero (x, y, z, w)")
-        q = tuple(x / norm for x in q)  # quat_canonical, in plain floats (the same numbers)
         p = finite_vector(tuple(position.tolist()) if isinstance(position, np.ndarray) and position.ndim == 1
                           else tuple(position), 3, "position")
-        return Pose._checked(p, tuple(-x for x in q) if q[3] < 0.0 else q)  # checked above
+        return Pose._unit(p, q)  # finite and non-zero: normalised and flipped to w >= 0 there
 
     @staticmethod
     def _unit(p: tuple[float, float, float], q: tuple[float, float, float, float]) -> "Pose":
-        """:meth:`normalized` of plain-float tuples (pose algebra's results), with the same
-        numbers and fewer steps; anything non-finite or degenerate goes through
-        :meth:`normalized` for its error."""
+        """Normalise plain-float tuples and flip to ``w >= 0`` (quat_canonical, the same
+        numbers): pose algebra's results come here without :meth:`normalized`'s conversions;
+        anything non-finite or degenerate goes through :meth:`normalized` for its error."""
         x, y, z, w = q
         norm = math.sqrt(x * x + y * y + z * z + w * w)
         if not 1e-9 <= norm < math.inf or not all(map(math.isfinite, p)):
