@@ -160,13 +160,14 @@ def learn_one(pool: str, models: str, n: int, seed: int) -> dict[str, Any]:
     from lamp_pddl.dataset import Dataset
     from lamp_pddl.learn.pipeline import LearnConfig, learn, write_model
     from lamp_pddl.learn.report import render_report
+    from lamp_pddl.provenance import code_digest
     from lamp_pddl.task import Task
 
     ds = Dataset.open(pool)
     ids = sample_demos(ds.demo_ids(), n, seed)
     objects = max(count_objects(Task.load(ds.task_path(i))) for i in ids)
     rec: dict[str, Any] = {"schema": MODEL_SCHEMA, "demos": n, "seed": seed, "demo_ids": ids,
-                           "train_objects": objects}
+                           "train_objects": objects, "code": code_digest()}
     t0 = time.perf_counter()
     try:
         model, stats = learn(pool, LearnConfig(seed=seed, demo_ids=tuple(ids)))
@@ -205,12 +206,16 @@ def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, t
     from lamp_pddl.validate import ValidationConfig, validate_trajectory
 
     task = get_domain(cfg.domain).test_tasks()[task_name]()
+    from lamp_pddl.provenance import code_digest
+
     row: dict[str, Any] = {"domain": cfg.domain, "model": model, "demos": n, "seed": seed, "task": task_name,
+                           "code": code_digest(),
                            "n_objects": count_objects(task), "train_objects": None, "successful_demos": None,
                            "valid": None, "success": False, "plan_length": 0, "plans_tried": 0, "samples": 0,
                            "times": {}, "validate_seconds": 0.0, "detail": ""}
     if learned is not None:
-        row.update(train_objects=learned["train_objects"], successful_demos=learned["successful"])
+        row.update(train_objects=learned["train_objects"], successful_demos=learned["successful"],
+                   learned_with=learned.get("code"))
         if learned["error"]:
             row.update(status="learn_failed", detail=learned["error"])
             return row

@@ -156,4 +156,22 @@ def render_summary(rows: list[dict[str, Any]], config: dict[str, Any] | None = N
     if failures:
         lines += ["", "## Failures by kind", "", "| model | outcome | solves |", "|---|---|---|"]
         lines += [f"| {m} | {k} | {c} |" for (m, k), c in sorted(failures.items())]
+    lines += ["", "## Code (lamp_pddl.provenance digests; - : made before rows recorded it)", "",
+              "| model | demos | solved with | learned with | solves |", "|---|---|---|---|---|"]
+    for (m, n, code, learned), c in code_versions(rows):
+        lines.append(f"| {m} | {'-' if n is None else n} | {code} | {learned} | {c} |")
     return "\n".join(lines) + "\n"
+
+
+def code_versions(rows) -> list[tuple[tuple[str, int | None, str, str], int]]:
+    """((model, demos, solver code, learner code), solves) for every combination the rows hold.
+
+    Rows without a digest (written before lamp_pddl recorded one) count as ``-``; so do expert
+    rows' learner code (nothing was learned). A results directory extended over time shows
+    here which of its rows share code.
+    """
+    counts: dict[tuple, int] = defaultdict(int)
+    for r in rows:
+        learned = "-" if r["model"] == "expert" else (r.get("learned_with") or "-")
+        counts[(r["model"], r["demos"], r.get("code") or "-", learned)] += 1
+    return sorted(counts.items(), key=lambda kv: (kv[0][0] == "expert", kv[0][1] or 0, kv[0][2], kv[0][3]))

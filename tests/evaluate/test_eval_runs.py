@@ -8,6 +8,7 @@ from lamp_pddl.dataset import Dataset
 from lamp_pddl.errors import InputError
 from lamp_pddl.evaluate.records import read_runs
 from lamp_pddl.evaluate.runs import EvalConfig, learn_one, sample_demos, solve_one
+from lamp_pddl.provenance import code_digest
 
 from eval_rows import row
 
@@ -37,10 +38,15 @@ def test_every_solve_is_recorded_validated_and_summarised(results):
     assert all(r["train_objects"] == 1 and 0 < r["successful_demos"] <= 20 for r in learned)
     record = json.loads((out / "models" / "n20_s0.json").read_text())
     assert record["demo_ids"] == sample_demos(list(range(24)), 20, 0) and record["error"] is None
+    # every row names the code that solved it (and a learned row the code that learned its model)
+    assert {r["code"] for r in rows} == {code_digest()} == {record["code"]}
+    assert {r["learned_with"] for r in learned} == {code_digest()}
     assert (out / "models" / "n20_s0" / "domain.pddl").is_file()
     summary = (out / "summary.md").read_text()
     assert "| learned | 20 (" in summary and "| pack2_layout0 | 2 | 1/1 | 1/1 |" in summary
     assert "| 20 | 1 | 2 | 2.0x ± 0.0 | 2.0x |" in summary  # generalization: 2 cans solved, 1 per demo
+    assert f"| learned | 20 | {code_digest()} | {code_digest()} | 2 |" in summary
+    assert f"| expert | - | {code_digest()} | - | 2 |" in summary
     assert sorted(p.name for p in (out / "figures").iterdir()) == sorted(
         f"{n}.{e}" for n in ("generalization", "success_vs_demos", "time_vs_objects") for e in ("png", "svg"))
 
