@@ -5,7 +5,8 @@ Output directory::
     problem.pddl     the task as a PDDL problem of the model's domain
     plan.txt         the refined plan, one ground action per line
     trajectory.npz   the robot trajectory in the dataset format (only when solved)
-    result.json      status, sizes, plans tried, samples, times, validation
+    result.json      status, sizes, plans tried, samples, times, validation, and the digest of
+                     the code that solved it (``code``, :func:`lamp_pddl.provenance.code_digest`)
 """
 from __future__ import annotations
 
@@ -34,6 +35,9 @@ def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str 
     write_atomic(out / "plan.txt", "".join(op.pddl() + "\n" for op in result.plan))
     if result.trajectory is not None and result.status == "solved":
         write_atomic(out / "trajectory.npz", result.trajectory.to_npz_bytes())
-    data = dict(result.to_json(), task=task.name, planner={"topk": topk, "engine": engine, "k": k}, seed=seed)
+    from lamp_pddl.provenance import code_digest
+
+    data = dict(result.to_json(), task=task.name, planner={"topk": topk, "engine": engine, "k": k}, seed=seed,
+                code=code_digest())
     write_atomic(out / "result.json", json.dumps(data, indent=2, sort_keys=True) + "\n")
     return result

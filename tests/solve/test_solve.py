@@ -13,6 +13,7 @@ import pytest
 from lamp_pddl.cli.main import main
 from lamp_pddl.domains import get_domain
 from lamp_pddl.learn.model import load_model
+from lamp_pddl.provenance import code_digest
 from lamp_pddl.registry import create_backend
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
@@ -52,6 +53,7 @@ def test_two_cans_solved_and_the_written_trajectory_passes_the_validator(model_d
     assert result["status"] == "solved" and result["n_objects"] == 2
     assert result["plan_length"] == len((out / "plan.txt").read_text().splitlines()) >= 8
     assert set(result["times"]) == {"abstraction", "task_planning", "refinement", "total"}
+    assert result["code"] == code_digest()
     assert (out / "problem.pddl").read_text().startswith("(define (problem")
     # an independent check of the files, through the CLI
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
