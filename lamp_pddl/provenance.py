@@ -19,8 +19,8 @@ from pathlib import Path
 SOURCE_SUFFIXES = (".py", ".pddl", ".yaml")
 PACKAGES = ("lamp_pddl", "lamp_pddl.backends", "lamp_pddl.domains")
 DIGEST_LENGTH = 12
-"""Hex digits kept: 48 bits, so two different code states collide with odds below 1e-9 in a
-project's lifetime of a few thousand states, and the digest still fits a table column."""
+"""Hex digits kept: 48 bits. Among a few thousand code states the odds that any two share a
+digest are about 1e-8 (birthday bound), and the digest still fits a table column."""
 
 
 def source_files(root: Path, skip: tuple[Path, ...] = ()) -> list[Path]:

@@ -56,3 +56,25 @@ def test_the_running_code_has_one_digest_over_its_three_packages():
     assert sorted(roots) == ["lamp_pddl", "lamp_pddl.backends", "lamp_pddl.domains"]
     assert any(p.suffix == ".pddl" for p in source_files(roots["lamp_pddl.domains"]))  # expert models count
     assert code_digest() == code_digest() and len(code_digest()) == DIGEST_LENGTH
+
+
+def test_an_installed_layout_hashes_like_the_checkout(tmp_path, monkeypatch):
+    """A wheel puts backends/ and domains/ inside lamp_pddl/; the checkout keeps them beside it."""
+    import lamp_pddl.provenance as prov
+
+    checkout = package_roots()
+    wheel = tmp_path / "site-packages" / "lamp_pddl"
+    shutil.copytree(checkout["lamp_pddl"], wheel, ignore=shutil.ignore_patterns("__pycache__"))
+    for name, sub in (("lamp_pddl.backends", "backends"), ("lamp_pddl.domains", "domains")):
+        shutil.copytree(checkout[name], wheel / sub, ignore=shutil.ignore_patterns("__pycache__"), dirs_exist_ok=True)
+    installed = {"lamp_pddl": wheel, "lamp_pddl.backends": wheel / "backends", "lamp_pddl.domains": wheel / "domains"}
+    expected = code_digest()
+    monkeypatch.setattr(prov, "package_roots", lambda: installed)
+    prov.code_digest.cache_clear()
+    try:
+        assert prov.code_digest() == expected
+        (wheel / "domains" / "extra.py").write_text("# an edit in a subpackage\n")
+        prov.code_digest.cache_clear()
+        assert prov.code_digest() != expected
+    finally:
+        prov.code_digest.cache_clear()

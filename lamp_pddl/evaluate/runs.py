@@ -200,14 +200,13 @@ def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, t
     from lamp_pddl.domains import get_domain
     from lamp_pddl.expert import expert_dir, load_expert
     from lamp_pddl.learn.model import load_model
+    from lamp_pddl.provenance import code_digest
     from lamp_pddl.registry import BACKENDS
     from lamp_pddl.solve.goals import GoalTranscriptionError
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.validate import ValidationConfig, validate_trajectory
 
     task = get_domain(cfg.domain).test_tasks()[task_name]()
-    from lamp_pddl.provenance import code_digest
-
     row: dict[str, Any] = {"domain": cfg.domain, "model": model, "demos": n, "seed": seed, "task": task_name,
                            "code": code_digest(),
                            "n_objects": count_objects(task), "train_objects": None, "successful_demos": None,

@@ -14,6 +14,7 @@ import json
 from pathlib import Path
 
 from lamp_pddl.files import write_atomic
+from lamp_pddl.provenance import code_digest
 from lamp_pddl.solve.planners import PLANNERS
 from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver
 
@@ -35,8 +36,6 @@ def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str 
     write_atomic(out / "plan.txt", "".join(op.pddl() + "\n" for op in result.plan))
     if result.trajectory is not None and result.status == "solved":
         write_atomic(out / "trajectory.npz", result.trajectory.to_npz_bytes())
-    from lamp_pddl.provenance import code_digest
-
     data = dict(result.to_json(), task=task.name, planner={"topk": topk, "engine": engine, "k": k}, seed=seed,
                 code=code_digest())
     write_atomic(out / "result.json", json.dumps(data, indent=2, sort_keys=True) + "\n")
