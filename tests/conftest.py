@@ -1,6 +1,54 @@
 """Shared test set-up that several test directories need."""
+import os
+import signal
+import time
+import uuid
+from pathlib import Path
+
 import numpy as np
 import pytest
+
+
+@pytest.fixture
+def marked_processes(monkeypatch):
+    """``live() -> ["pid cmdline", ...]``: the running processes started during this test.
+
+    Every process started from here on carries ``LAMP_TEST_MARK=<fresh id>`` in its environment
+    (children inherit it), so ``live()`` finds each planner or worker the test started, even one
+    orphaned by its parent, and none of another job's (an evaluation beside the suite runs Fast
+    Downward too). Zombies have no readable environment and are not listed: they have ended.
+    Whatever is still marked when the test ends is killed, so a failing test leaves nothing.
+    """
+    entry = f"LAMP_TEST_MARK={uuid.uuid4().hex}".encode()
+    monkeypatch.setenv("LAMP_TEST_MARK", entry.decode().split("=", 1)[1])
+
+    def live(within: float = 0.0) -> list[str]:
+        """The marked processes alive now, or (``within`` > 0) still alive after waiting up to
+        ``within`` seconds for them to end: a killed process takes a moment to exit."""
+        deadline = time.monotonic() + within
+        while (out := _scan()) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        return out
+
+    def _scan() -> list[str]:
+        out = []
+        for d in Path("/proc").iterdir():
+            if d.name.isdigit() and int(d.name) != os.getpid():
+                try:
+                    env = (d / "environ").read_bytes().split(b"\0")
+                    cmd = (d / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+                except OSError:
+                    continue
+                if entry in env:
+                    out.append(f"{d.name} {cmd}")
+        return out
+
+    yield live
+    for p in live():
+        try:
+            os.kill(int(p.split()[0]), signal.SIGKILL)
+        except OSError:
+            pass
 
 
 @pytest.fixture

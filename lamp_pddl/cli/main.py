@@ -196,14 +196,42 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised in the main thread like Ctrl-C's KeyboardInterrupt.
+
+    Python's default for SIGTERM is to die on the spot, which orphans an evaluation's worker
+    processes and their planners (they ran on for minutes, writing into the results directory).
+    As an exception it unwinds instead: joblib kills its workers' process trees, the planner
+    wrappers kill the process groups they started, and files are only ever replaced whole.
+    """
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _raise_terminated(signum, _frame):
+    raise Terminated(signum)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    import signal
+    import threading
+
+    in_main = threading.current_thread() is threading.main_thread()  # signal.signal works there only
+    previous = signal.signal(signal.SIGTERM, _raise_terminated) if in_main else None
     try:
         return args.func(args)
+    except KeyboardInterrupt as exc:
+        signum = getattr(exc, "signum", signal.SIGINT)
+        print(f"lamp-pddl: interrupted by {signal.Signals(signum).name}; the files written so far are complete "
+              "(`evaluate` and `demos` go on from them when run again)", file=sys.stderr)
+        return 128 + signum
     except BrokenPipeError:  # e.g. `lamp-pddl problem keva --list | head`: the reader left, not an error
         import os
 
@@ -212,6 +240,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except LampError as exc:
         print(f"lamp-pddl: error: {exc}", file=sys.stderr)
         return 2
+    finally:
+        if in_main:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

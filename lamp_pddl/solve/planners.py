@@ -61,8 +61,23 @@ def parse_plan_lines(lines: list[str], domain, problem) -> list:
     return out
 
 
+def kill_group(proc: subprocess.Popen) -> None:
+    """SIGKILL the process group that ``proc`` leads (it was started in its own session) and reap it.
+
+    A planner runs in its own session so that a timeout can end the driver, the translator and
+    the search together; the same isolation keeps a terminal's Ctrl-C from reaching them, so an
+    interrupted caller must end them itself or they run on until their own time limit.
+    """
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:  # the group has ended already
+        pass
+    proc.wait()
+
+
 def run_killable(cmd: list[str], timeout: float, cwd: str | None = None) -> tuple[int | None, str, str]:
-    """Run ``cmd`` (an argument list) in its own session; on timeout kill its whole process group."""
+    """Run ``cmd`` (an argument list) in its own session; on timeout, or if this call is
+    interrupted (KeyboardInterrupt, the CLI's SIGTERM), kill its whole process group."""
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=cwd, start_new_session=True)
     try:
         out, err = proc.communicate(timeout=timeout)
@@ -71,6 +86,9 @@ def run_killable(cmd: list[str], timeout: float, cwd: str | None = None) -> tupl
         os.killpg(proc.pid, signal.SIGKILL)
         out, err = proc.communicate()
         return None, out.decode(errors="replace"), err.decode(errors="replace")
+    except BaseException:
+        kill_group(proc)
+        raise
 
 
 class KStarPlanner:
@@ -151,7 +169,15 @@ class OneshotPlanner:
         else:
             engine = UPOneshot(name=self.engine)
         with engine as planner:
-            res = planner.solve(up_problem, timeout=timeout)
+            try:
+                res = planner.solve(up_problem, timeout=timeout)
+            except BaseException:
+                # UP kills its child (own session) on timeout only; interrupted, it would leave
+                # the Fast Downward driver and search running
+                proc = getattr(planner, "_process", None)
+                if isinstance(proc, subprocess.Popen) and proc.poll() is None:
+                    kill_group(proc)
+                raise
         if res.status in (S.SOLVED_SATISFICING, S.SOLVED_OPTIMALLY):
             return res.plan
         if res.status == S.TIMEOUT:

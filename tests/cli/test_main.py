@@ -1,5 +1,6 @@
 """The lamp-pddl command line: version, backend listing, self-checks, error exit codes."""
 import json
+import signal
 import subprocess
 import sys
 
@@ -36,3 +37,18 @@ def test_console_script_runs_as_module():
     out = subprocess.run([sys.executable, "-m", "lamp_pddl", "backends"], capture_output=True, text=True,
                          timeout=120, check=True).stdout
     assert "pinocchio" in out
+
+
+def test_main_catches_sigterm_only_while_it_runs_and_names_the_signal(capsys, monkeypatch):
+    from lamp_pddl.cli import main as cli
+
+    before = signal.getsignal(signal.SIGTERM)
+
+    def interrupted(args):  # as if SIGTERM arrived during a command
+        assert signal.getsignal(signal.SIGTERM) is cli._raise_terminated
+        signal.raise_signal(signal.SIGTERM)
+
+    monkeypatch.setattr(cli, "_cmd_backends", interrupted)
+    assert main(["backends"]) == 128 + signal.SIGTERM
+    assert "interrupted by SIGTERM" in capsys.readouterr().err
+    assert signal.getsignal(signal.SIGTERM) is before

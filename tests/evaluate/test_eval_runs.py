@@ -1,5 +1,10 @@
 """A tiny real evaluation (packing, one seed, two tasks): learn, solve with FD and OMPL, validate, resume."""
 import json
+import shutil
+import signal
+import subprocess
+import sys
+import time
 
 import pytest
 
@@ -71,6 +76,34 @@ def test_a_resume_with_another_timeout_is_refused(results, capsys):
     assert main(other) == 2
     err = capsys.readouterr().err
     assert "config.json" in err and "timeout" in err and "new results directory" in err
+
+
+def test_sigterm_stops_an_evaluation_with_its_workers_and_keeps_its_rows(results, tmp_path, marked_processes):
+    # `pkill` on an evaluation used to kill the main process only: its joblib workers and their
+    # Fast Downward searches ran on, orphaned, writing into the results directory
+    out, args = results
+    copy = tmp_path / "packing"
+    shutil.copytree(out, copy)
+    before = read_runs(copy / "runs.jsonl")
+    more = list(args)
+    more[more.index("-o") + 1] = str(copy)
+    more[more.index("--tasks") + 1] = "pack3_layout0,pack3_layout1,pack3_layout2,pack3_layout3,pack2_layout1"
+    proc = subprocess.Popen([sys.executable, "-m", "lamp_pddl", *more], stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60  # the workers start solving at once: the model is learned
+        while not any("LokyProcess" in p for p in marked_processes()) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        time.sleep(3.0)  # into the solves: planning, motion planning
+        assert proc.poll() is None, "the evaluation ended before it could be interrupted"
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=30)
+    finally:
+        proc.kill()
+    assert proc.returncode == 128 + signal.SIGTERM and "interrupted by SIGTERM" in err, err
+    assert marked_processes(within=5) == []
+    rows = read_runs(copy / "runs.jsonl")
+    assert rows[:len(before)] == before
+    assert len((copy / "runs.jsonl").read_text().splitlines()) == len(rows)  # no torn line
 
 
 def test_a_sample_without_a_successful_demo_is_recorded_as_learn_failed(results, tmp_path):

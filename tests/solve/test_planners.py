@@ -1,6 +1,8 @@
 """Plan generators on a small typed problem: distinct plans, real Fast Downward, K* and SymK, hard kills."""
+import contextlib
 import os
 import random
+import signal
 import sys
 import time
 
@@ -38,8 +40,11 @@ GENERATORS = pytest.mark.parametrize("planner", [OneshotPlanner(), KStarPlanner(
                                      ids=["oneshot", "kstar", "symk"])
 
 
-def _puzzle(n: int = 5, seed: int = 0, moves: int = 400):
-    """A scrambled n*n sliding-tile puzzle: optimal search on the 24-puzzle takes far longer than a test."""
+def _puzzle(n: int = 5, seed: int = 0, moves: int = 400, swap_goal: bool = False):
+    """A scrambled n*n sliding-tile puzzle: optimal search on the 24-puzzle takes far longer than a test.
+
+    ``swap_goal``: tiles 1 and 2 trade places in the goal, an odd permutation that no sequence
+    of slides reaches."""
     tile, pos = Type("tile"), Type("pos")
     at, blank, adj = Predicate("tile-at", (tile, pos)), Predicate("blank", (pos,)), Predicate("adj", (pos, pos))
     t, a, b = Variable("t", tile), Variable("from", pos), Variable("to", pos)
@@ -56,6 +61,8 @@ def _puzzle(n: int = 5, seed: int = 0, moves: int = 400):
         layout[hole], layout[c], hole = layout[c], None, c
     init = {adj(cell[c], cell[d]) for c in cells for d in cells if abs(c[0] - d[0]) + abs(c[1] - d[1]) == 1}
     init |= {at(x, cell[c]) for c, x in layout.items() if x} | {blank(cell[hole])}
+    if swap_goal:
+        goal_layout[cells[0]], goal_layout[cells[1]] = goal_layout[cells[1]], goal_layout[cells[0]]
     goal = {at(x, cell[c]) for c, x in goal_layout.items() if x}
     return domain, Problem("scrambled", domain, tuple(cell.values()) + tuple(tiles), init, goal)
 
@@ -133,6 +140,41 @@ def test_run_killable_kills_the_child_at_the_timeout():
     t0 = time.monotonic()
     code, _, _ = run_killable([sys.executable, "-c", "import time; time.sleep(30)"], 1.0)
     assert code is None and time.monotonic() - t0 < 5
+
+
+@contextlib.contextmanager
+def _interrupt_after(seconds: float):
+    """Raise KeyboardInterrupt in this (the main) thread after ``seconds``, as Ctrl-C or the CLI's
+    SIGTERM handler would while a planner runs."""
+    def interrupt(_signum, _frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGALRM, interrupt)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def test_an_interrupted_run_killable_kills_its_child_and_grandchild(marked_processes):
+    script = "import subprocess, time; subprocess.Popen(['sleep', '60']); time.sleep(60)"
+    with pytest.raises(KeyboardInterrupt), _interrupt_after(1.0):
+        run_killable([sys.executable, "-c", script], 30)
+    assert marked_processes(within=5) == []
+
+
+def test_an_interrupted_fast_downward_search_leaves_no_process(marked_processes, tmp_path, monkeypatch):
+    # a 24-puzzle with two tiles swapped: unsolvable (odd permutation), which neither grounding
+    # nor the FF heuristic can tell, so the search would run until its 60 s limit
+    monkeypatch.chdir(tmp_path)
+    domain, problem = _puzzle(swap_goal=True)
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt), _interrupt_after(3.0):
+        list(OneshotPlanner().plans(domain, problem, 1, 60))
+    assert time.monotonic() - t0 < 10
+    assert marked_processes(within=5) == []
 
 
 def test_oneshot_keeps_the_plans_found_when_a_later_search_runs_out_of_time(monkeypatch):

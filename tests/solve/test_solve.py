@@ -4,8 +4,6 @@ import os
 import signal
 import subprocess
 import time
-import uuid
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -59,48 +57,28 @@ def test_two_cans_solved_and_the_written_trajectory_passes_the_validator(model_d
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
 
 
-def _marked_processes(mark: str) -> list[str]:
-    """Running processes whose environment carries ``LAMP_TEST_MARK=mark`` (this one aside):
-    every planner process the solve started, even one orphaned by its parent, and none of
-    another job's (an evaluation beside the suite runs Fast Downward too)."""
-    entry, out = f"LAMP_TEST_MARK={mark}".encode(), []
-    for d in Path("/proc").iterdir():
-        if d.name.isdigit() and int(d.name) != os.getpid():
-            try:
-                env = (d / "environ").read_bytes().split(b"\0")
-                cmd = (d / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
-            except OSError:
-                continue
-            if entry in env:
-                out.append(f"{d.name} {cmd}")
-    return out
-
-
-def test_the_process_check_sees_a_marked_orphan_and_not_others(monkeypatch):
-    mark = uuid.uuid4().hex
-    other = subprocess.Popen(["sleep", "30"])  # unmarked: another job's process
-    monkeypatch.setenv("LAMP_TEST_MARK", mark)
+def test_the_process_check_sees_a_marked_orphan_and_not_others(marked_processes):
+    unmarked = {k: v for k, v in os.environ.items() if k != "LAMP_TEST_MARK"}
+    other = subprocess.Popen(["sleep", "30"], env=unmarked)  # another job's process
     # the shell exits at once: its sleep is an orphan, as a planner left by a killed parent
     pid = int(subprocess.run(["sh", "-c", "sleep 30 > /dev/null 2>&1 & echo $!"], capture_output=True,
                              text=True, check=True).stdout)
     try:
-        assert [p.split()[0] for p in _marked_processes(mark)] == [str(pid)]
+        assert [p.split()[0] for p in marked_processes()] == [str(pid)]
     finally:
         os.kill(pid, signal.SIGKILL)
         other.kill()
         other.wait()
 
 
-def test_five_cans_into_the_four_can_box_give_up_within_the_timeout(model_dir, tmp_path, monkeypatch):
-    mark = uuid.uuid4().hex
-    monkeypatch.setenv("LAMP_TEST_MARK", mark)
+def test_five_cans_into_the_four_can_box_give_up_within_the_timeout(model_dir, tmp_path, marked_processes):
     task = PACKING.impossible_task(5)
     t0 = time.monotonic()
     r = solve_task(load_model(model_dir), task, tmp_path / "out", k=3, timeout=90)
     assert time.monotonic() - t0 < 90 + 15
     assert r.status in ("unsolvable", "refinement_failed")
     assert r.status != "solved" and not (tmp_path / "out" / "trajectory.npz").exists()
-    assert _marked_processes(mark) == []
+    assert marked_processes() == []
 
 
 def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_skipped():
