@@ -10,6 +10,12 @@ import pytest
 
 
 @pytest.fixture
+def rng() -> np.random.Generator:
+    """A generator with a fixed seed, so randomised unit tests check the same cases every run."""
+    return np.random.default_rng(20240611)
+
+
+@pytest.fixture
 def marked_processes(monkeypatch):
     """``live() -> ["pid cmdline", ...]``: the running processes started during this test.
 
