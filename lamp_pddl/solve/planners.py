@@ -68,11 +68,15 @@ def kill_group(proc: subprocess.Popen) -> None:
     the search together; the same isolation keeps a terminal's Ctrl-C from reaching them, so an
     interrupted caller must end them itself or they run on until their own time limit.
     """
+    _sigkill_group(proc)
+    proc.wait()
+
+
+def _sigkill_group(proc: subprocess.Popen) -> None:
     try:
         os.killpg(proc.pid, signal.SIGKILL)
     except ProcessLookupError:  # the group has ended already
         pass
-    proc.wait()
 
 
 def run_killable(cmd: list[str], timeout: float, cwd: str | None = None) -> tuple[int | None, str, str]:
@@ -83,7 +87,7 @@ def run_killable(cmd: list[str], timeout: float, cwd: str | None = None) -> tupl
         out, err = proc.communicate(timeout=timeout)
         return proc.returncode, out.decode(errors="replace"), err.decode(errors="replace")
     except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
+        _sigkill_group(proc)
         out, err = proc.communicate()
         return None, out.decode(errors="replace"), err.decode(errors="replace")
     except BaseException:
