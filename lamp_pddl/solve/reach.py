@@ -32,10 +32,19 @@ from lamp_pddl.solve.motions import Segment
 
 class MobileReach:
     def _ordered(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set, then=(),
-                 after=None) -> Iterator[Pose]:
-        """``targets`` whose predicted effects hold, reaching drive poses first (see module doc)."""
+                 after=None, prefer: set = frozenset()) -> Iterator[Pose]:
+        """``targets`` whose predicted effects hold, reaching drive poses first (see module doc);
+        for an arm move, those that would also keep ``prefer`` first."""
         if kind != "drive" or after is None or not self._base_joints():
-            yield from self._predicted_iter(step, state, targets, kind, keep, then=then if kind == "move" else ())
+            then = then if kind == "move" else ()
+            first: set[int] = set()
+            if prefer:
+                for pose in self._predicted_iter(step, state, targets, kind, keep | prefer, then=then):
+                    first.add(id(pose))
+                    yield pose
+            for pose in self._predicted_iter(step, state, targets, kind, keep, then=then):
+                if id(pose) not in first:
+                    yield pose
             return
         deferred: list[Pose] = []
         checked = 0

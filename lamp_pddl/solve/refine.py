@@ -250,6 +250,10 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
             len(a[1]) == 1 or (len(a[1]) == 2 and a[1][1] not in (self.gripper, held)))}
         try:
             kind, target = self._plan_step(step, state, keep)
+            # an arm move need not keep them (see above), but a pose that does is tried first:
+            # an approach to the can that leaves the hand "at the table" spares the grasp after
+            # it, which needs that, a replan (Cafe: every sample of one approach lost it)
+            prefer = keep if kind == "move" else set()
             if kind != "drive":
                 keep = set()
             if kind == "grasp":
@@ -261,7 +265,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
                 seg = self._snapshot()
             else:
                 seg = None
-                for pose in self._ordered(step, state, target, kind, keep, then, after):
+                for pose in self._ordered(step, state, target, kind, keep, then, after, prefer):
                     if self._out_of_time():
                         return None
                     seg = self._drive(pose) if kind == "drive" else self._move(pose)

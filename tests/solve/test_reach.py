@@ -85,3 +85,25 @@ def test_a_whole_body_pose_is_judged_on_the_abstraction_before_any_motion(table_
     assert refiner._whole_body_holds(approach, state, q, {("base_table_1", ("base", "table2"))})
     assert not refiner._whole_body_holds(approach, state, q, {("base_table_1", ("base", "table1"))})
     assert not refiner._whole_body_holds(approach, state, np.array(state.joints), set())  # hand not at the can
+
+
+def test_an_arm_move_tries_first_the_targets_that_would_keep_what_later_steps_need():
+    # ordering only: which targets "keep" is the predictor's business (a stand-in here); an
+    # approach to a can that leaves the hand "at the table" spares the grasp after it a replan
+    from types import SimpleNamespace
+
+    from lamp_pddl.solve.reach import MobileReach
+
+    a, b, unreal, c, d = (SimpleNamespace(name=n) for n in "ab?cd")
+    keeping = {id(b), id(d)}
+
+    def predicted_iter(step, state, targets, kind, keep, then=()):
+        assert kind == "move"
+        return (t for t in targets if t is not unreal and (not keep or id(t) in keeping))
+
+    fake = SimpleNamespace(_predicted_iter=predicted_iter, _base_joints=lambda: True)
+    targets = [a, b, unreal, c, d]
+    at_table = {("gripper_table_1", ("gripper", "table3"))}
+    names = lambda poses: "".join(p.name for p in poses)  # noqa: E731
+    assert names(MobileReach._ordered(fake, None, None, targets, "move", set(), prefer=at_table)) == "bdac"
+    assert names(MobileReach._ordered(fake, None, None, targets, "move", set())) == "abcd"
