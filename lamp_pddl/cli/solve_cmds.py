@@ -10,16 +10,20 @@ from pathlib import Path
 
 def _cmd_solve(args: argparse.Namespace) -> int:
     from lamp_pddl.expert import load_any_model
+    from lamp_pddl.solve.progress import SolveProgress, progress_bar
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.task import Task
 
     model = load_any_model(args.model)
     task = Task.load(args.task)
-    r = solve_task(model, task, args.output, args.topk, args.planner, args.k, args.timeout, args.seed, args.backend)
+    progress = SolveProgress()
+    with progress_bar(progress, args.timeout, not args.quiet and sys.stderr.isatty()):
+        r = solve_task(model, task, args.output, args.topk, args.planner, args.k, args.timeout, args.seed,
+                       args.backend, progress)
     data = r.to_json()
     if args.json:
         print(json.dumps(data, indent=2))
-    else:
+    elif not args.quiet:
         print(f"status      {data['status']}{' (' + data['detail'] + ')' if data['detail'] else ''}")
         print(f"objects     {data['n_objects']}; plan {data['plan_length']} actions, {data['primitive_steps']} steps; "
               f"{data['plans_tried']} plans tried, {data['samples']} samples")
@@ -82,6 +86,8 @@ def add_commands(sub) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--backend", default="pinocchio")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or summary (the exit status and the "
+                                                        "written files tell the outcome)")
     p.set_defaults(func=_cmd_solve)
 
     p = sub.add_parser("quickstart", help="end to end on a built-in default: demos, learn, solve 3 cans, validate")

@@ -105,6 +105,8 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         self.observed: tuple | None = None
         """(plan step, lifted lost atoms) of the drive that diverged, when it lost relations
         later steps needed (see :meth:`_drive_losing`)."""
+        self.at = (0, 0)
+        """(index, plan length) of the step being refined, for a progress display."""
         self.blocked = None
         """The plan step that cannot follow its predecessor (:mod:`lamp_pddl.solve.blocked`):
         every try of the predecessor had samples with its own effects, none with this step's."""
@@ -158,6 +160,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
                 continue
             tries[i] += 1
             self.stats.samples += 1
+            self.at = (i, n)
             self._then = [0, 0]
             seg = self._attempt(plan[i], states[i], later[i],
                                 self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set(),

@@ -16,6 +16,7 @@ from pathlib import Path
 from lamp_pddl.files import write_atomic
 from lamp_pddl.provenance import code_digest
 from lamp_pddl.solve.planners import PLANNERS
+from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver
 
 
@@ -25,13 +26,14 @@ def make_planner(topk: str = "oneshot", engine: str = "fast-downward"):
 
 
 def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str = "fast-downward", k: int = 20,
-               timeout: float = 120.0, seed: int = 0, backend: str = "pinocchio") -> SolveResult:
+               timeout: float = 120.0, seed: int = 0, backend: str = "pinocchio",
+               progress: SolveProgress | None = None) -> SolveResult:
     from lamp_pddl.pddl.up_bridge import write_problem_pddl
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    result = Solver(model, make_planner(topk, engine), backend, SolveConfig(k=k, timeout=timeout, seed=seed)
-                    ).solve(task)
+    result = Solver(model, make_planner(topk, engine), backend, SolveConfig(k=k, timeout=timeout, seed=seed),
+                    progress).solve(task)
     write_problem_pddl(result.domain, result.problem, out / "problem.pddl")
     write_atomic(out / "plan.txt", "".join(op.pddl() + "\n" for op in result.plan))
     if result.trajectory is not None and result.status == "solved":

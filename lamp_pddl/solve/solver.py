@@ -27,6 +27,7 @@ from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.goals import transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
+from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 from lamp_pddl.solve.reduce import reduce_plan
@@ -108,11 +109,14 @@ def task_problem(model, task, backend, seed: int = 0):
 
 
 class Solver:
-    def __init__(self, model, planner, backend: str = "pinocchio", config: SolveConfig = SolveConfig()):
+    def __init__(self, model, planner, backend: str = "pinocchio", config: SolveConfig = SolveConfig(),
+                 progress: SolveProgress | None = None):
         self.model = model
         self.planner = planner
         self.backend_name = backend
         self.config = config
+        self.progress = progress if progress is not None else SolveProgress()
+        """What the solve is doing, for a display (:mod:`lamp_pddl.solve.progress`)."""
 
     def solve(self, task) -> SolveResult:
         cfg = self.config
@@ -131,6 +135,7 @@ class Solver:
         domain, result.unrealizable = drop_unrealizable(domain, robot_types, holding_relations(self.model))
         refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
                                                           "seed": cfg.seed}))
+        self.progress.result, self.progress.refiner = result, refiner
         order = relaxation_order(self.model, domain)
         steps = 0
         dropped: list[str] = []
@@ -140,6 +145,7 @@ class Solver:
             repairs_before = result.n_repairs
             bound = _rebind(problem, planning_domain)
             first = None
+            self.progress.phase = "task planning"
             if steps < min(cfg.max_relaxations, len(order)):
                 # a relaxation step remains: a first plan within a share of the time, or relax
                 t = time.monotonic()
@@ -177,6 +183,7 @@ class Solver:
                     share = (deadline - t) * max(1.0 / max(1, cfg.k - result.plans_tried + 1), cfg.min_plan_share)
                     ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share)
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
+                    self.progress.phase = "task planning"
                     times["refinement"] += time.monotonic() - t
                     result.samples = refiner.stats.samples
                     if done is not None:
@@ -217,6 +224,7 @@ class Solver:
     def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
         """Refine ``plan`` from ``start``; where the refined world leaves the model's prediction,
         replan from the abstraction of what is really there (up to ``max_replans`` times)."""
+        self.progress.phase = "refining"
         segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
         if segments is not None:
             return prefix_plan + list(plan), prefix_segments + segments
@@ -236,6 +244,7 @@ class Solver:
         links = ctx.backend.forward_kinematics(np.array(state.joints))
         _, now = ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
         result.replans += 1
+        self.progress.phase = "replanning"
         try:
             while True:
                 domain = ctx.domain
@@ -250,6 +259,7 @@ class Solver:
                                        result)
                     if got is not None:
                         return got
+                    self.progress.phase = "replanning"
                     if time.monotonic() > ctx.deadline:
                         return None
                     if ctx.domain is not domain:
@@ -260,6 +270,7 @@ class Solver:
             return None
 
     def _end(self, result: SolveResult, status: str, dropped, t0, refiner) -> SolveResult:
+        self.progress.phase = "done"
         result.status = status
         result.relaxed = tuple(dropped)
         result.samples = refiner.stats.samples
@@ -279,6 +290,7 @@ class Solver:
         result.trajectory = traj
         result.plan = plan
         backend.set_state(task.initial)
+        self.progress.phase = "validating"
         check = validate_trajectory(backend, traj, task=task)
         result.validation = check.to_dict()
         result.status = "solved" if check.valid else "refinement_failed"
@@ -286,6 +298,7 @@ class Solver:
             result.detail = f"refined trajectory invalid at step {check.step} [{check.check}] {check.reason}"
         result.relaxed = tuple(dropped)
         result.times["total"] = time.monotonic() - t0
+        self.progress.phase = "done"
         return result
 
 

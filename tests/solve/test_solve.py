@@ -15,6 +15,7 @@ from lamp_pddl.provenance import code_digest
 from lamp_pddl.registry import create_backend
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goals import transcribe
+from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.run import solve_task
 
 PACKING = get_domain("packing")
@@ -74,8 +75,12 @@ def test_the_process_check_sees_a_marked_orphan_and_not_others(marked_processes)
 def test_five_cans_into_the_four_can_box_give_up_within_the_timeout(model_dir, tmp_path, marked_processes):
     task = PACKING.impossible_task(5)
     t0 = time.monotonic()
-    r = solve_task(load_model(model_dir), task, tmp_path / "out", k=3, timeout=90)
+    progress = SolveProgress()
+    r = solve_task(load_model(model_dir), task, tmp_path / "out", k=3, timeout=90, progress=progress)
     assert time.monotonic() - t0 < 90 + 15
+    # what a progress display showed along the way is the solve's own account
+    assert progress.phase == "done" and progress.result is r and progress.result.plans_tried == r.plans_tried
+    assert progress.status().startswith("done; ")
     assert r.status in ("unsolvable", "refinement_failed")
     assert r.status != "solved" and not (tmp_path / "out" / "trajectory.npz").exists()
     assert marked_processes() == []
