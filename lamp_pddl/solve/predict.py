@@ -29,7 +29,14 @@ class EffectPredictor:
     def _predicted_many(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
                         base_free: bool = False, then=()) -> list[bool]:
         """Per target: would the step's effects on the moved bodies hold with the gripper (or
-        base) there?
+        base) there? (:meth:`_predicted_grades` > 0.)"""
+        return [g > 0 for g in self._predicted_grades(step, state, targets, kind, keep, base_free, then)]
+
+    def _predicted_grades(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
+                          base_free: bool = False, then=(), prefer: set = frozenset()) -> list[int]:
+        """Per target: 0 if the step's effects on the moved bodies would not hold with the
+        gripper (or base) there, 1 if they would, 2 if ``prefer`` would hold as well (from the
+        same classifier pass).
 
         The paper's interpreter for an action is the intersection of its effect relations'
         regions; sampling one region and checking the others on the predicted poses (no IK, no
@@ -49,8 +56,9 @@ class EffectPredictor:
             return {a for a in xs if set(a[1]) & moved and not set(a[1]) & skip}
 
         add, dele = checked(self._named(step.add_effects)), checked(self._named(step.delete_effects))
-        need = add | checked(keep)
-        out = [need <= atoms and not (dele & atoms) for atoms in self.view.abstract_many(worlds)]
+        need, extra = add | checked(keep), checked(prefer)
+        predicted = self.view.abstract_many(worlds)
+        out = [need <= atoms and not (dele & atoms) for atoms in predicted]
         after = checked(then) if then and held else set()
         if after:
             ask = [k for k, ok in enumerate(out) if ok]
@@ -60,7 +68,7 @@ class EffectPredictor:
                 out[k] = after <= atoms
             self._then[0] += len(ask)
             self._then[1] += sum(out[k] for k in ask)
-        return out
+        return [(2 if extra and extra <= atoms else 1) if ok else 0 for ok, atoms in zip(out, predicted)]
 
     def _predicted_worlds(self, state: WorldState, targets: list[Pose], kind: str,
                           base_links: dict[str, Pose] | None = None) -> list[tuple[WorldState, dict[str, Pose]]]:
@@ -86,10 +94,17 @@ class EffectPredictor:
                         base_free: bool = False, then=()) -> Iterator[Pose]:
         """The ``targets`` whose predicted effects hold, lazily, checked in batches (one
         classifier pass per batch; the first batch is small, as its first target often does)."""
+        for pose, _ in self._graded_iter(step, state, targets, kind, keep, base_free, then):
+            yield pose
+
+    def _graded_iter(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
+                     base_free: bool = False, then=(), prefer: set = frozenset()) -> Iterator[tuple[Pose, int]]:
+        """``(target, grade)`` of the targets whose predicted effects hold, as
+        :meth:`_predicted_iter`; grade 2 when ``prefer`` would hold too (:meth:`_predicted_grades`)."""
         start, size = 0, 8
         while start < len(targets):
             chunk = targets[start:start + size]
-            for pose, ok in zip(chunk, self._predicted_many(step, state, chunk, kind, keep, base_free, then)):
-                if ok:
-                    yield pose
+            for pose, g in zip(chunk, self._predicted_grades(step, state, chunk, kind, keep, base_free, then, prefer)):
+                if g:
+                    yield pose, g
             start, size = start + size, min(4 * size, 128)

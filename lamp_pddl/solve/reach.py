@@ -37,14 +37,22 @@ class MobileReach:
         for an arm move, those that would also keep ``prefer`` first."""
         if kind != "drive" or after is None or not self._base_joints():
             then = then if kind == "move" else ()
-            first: set[int] = set()
-            if prefer:
-                for pose in self._predicted_iter(step, state, targets, kind, keep | prefer, then=then):
-                    first.add(id(pose))
-                    yield pose
-            for pose in self._predicted_iter(step, state, targets, kind, keep, then=then):
-                if id(pose) not in first:
-                    yield pose
+            if not prefer:
+                yield from self._predicted_iter(step, state, targets, kind, keep, then=then)
+                return
+            # within the first lookahead_candidates predicted targets, those keeping ``prefer``
+            # go first; further on, the order is the sampler's (looking through every target
+            # would cost a classifier pass over all of them, and most steps take an early one)
+            deferred: list[Pose] | None = []
+            for pose, grade in self._graded_iter(step, state, targets, kind, keep, then=then, prefer=prefer):
+                if deferred is not None and grade == 1 and len(deferred) < self.cfg.lookahead_candidates:
+                    deferred.append(pose)
+                    continue
+                if deferred is not None and grade == 1:  # the window is full: the sampler's order from here
+                    yield from deferred
+                    deferred = None
+                yield pose
+            yield from deferred or ()
             return
         deferred: list[Pose] = []
         checked = 0

@@ -88,22 +88,30 @@ def test_a_whole_body_pose_is_judged_on_the_abstraction_before_any_motion(table_
 
 
 def test_an_arm_move_tries_first_the_targets_that_would_keep_what_later_steps_need():
-    # ordering only: which targets "keep" is the predictor's business (a stand-in here); an
-    # approach to a can that leaves the hand "at the table" spares the grasp after it a replan
+    # ordering only: which targets "keep" is the predictor's business (a stand-in grading here);
+    # an approach to a can that leaves the hand "at the table" spares the grasp after it a replan
     from types import SimpleNamespace
 
     from lamp_pddl.solve.reach import MobileReach
 
-    a, b, unreal, c, d = (SimpleNamespace(name=n) for n in "ab?cd")
-    keeping = {id(b), id(d)}
+    a, b, c, d, e = (SimpleNamespace(name=n) for n in "abcde")
+    grades = [(a, 1), (b, 2), (c, 1), (d, 1), (e, 2)]  # 2: the step's effects and what is preferred
+
+    def graded_iter(step, state, targets, kind, keep, then=(), prefer=frozenset()):
+        assert kind == "move" and prefer
+        return iter(grades)
 
     def predicted_iter(step, state, targets, kind, keep, then=()):
-        assert kind == "move"
-        return (t for t in targets if t is not unreal and (not keep or id(t) in keeping))
+        return (t for t, _ in grades)
 
-    fake = SimpleNamespace(_predicted_iter=predicted_iter, _base_joints=lambda: True)
-    targets = [a, b, unreal, c, d]
+    def ordered(window, prefer):
+        fake = SimpleNamespace(_graded_iter=graded_iter, _predicted_iter=predicted_iter, _base_joints=lambda: True,
+                               cfg=SimpleNamespace(lookahead_candidates=window))
+        return "".join(p.name for p in MobileReach._ordered(fake, None, None, [a, b, c, d, e], "move", set(),
+                                                            prefer=prefer))
+
     at_table = {("gripper_table_1", ("gripper", "table3"))}
-    names = lambda poses: "".join(p.name for p in poses)  # noqa: E731
-    assert names(MobileReach._ordered(fake, None, None, targets, "move", set(), prefer=at_table)) == "bdac"
-    assert names(MobileReach._ordered(fake, None, None, targets, "move", set())) == "abcd"
+    assert ordered(24, at_table) == "beacd"
+    # only within a window of the first targets: looking through all would cost a pass over all
+    assert ordered(2, at_table) == "bacde"
+    assert ordered(24, set()) == "abcde"
