@@ -69,7 +69,9 @@ class RefineConfig:
     base_reach_candidates: int = 16
     """Targets an arm move may try with a base drive first, when the arm alone reaches none."""
     lookahead_candidates: int = 24
-    """Drive poses per try checked for reaching the next arm move (:mod:`~lamp_pddl.solve.reach`)."""
+    """Drive poses per try checked for reaching the next arm move (:mod:`~lamp_pddl.solve.reach`);
+    also the window of an arm move's first targets within which those keeping what later steps
+    need go first."""
     lookahead_scan: int = 48
     lookahead_targets: int = 3
     """Of the next move's targets (``lookahead_scan`` looked at), how many IK tries per drive pose."""
