@@ -67,22 +67,6 @@ def _puzzle(n: int = 5, seed: int = 0, moves: int = 400, swap_goal: bool = False
     return domain, Problem("scrambled", domain, tuple(cell.values()) + tuple(tiles), init, goal)
 
 
-def _live_symk_processes() -> set[int]:
-    """Pids of SymK's processes (driver, translator, search) that are alive; zombies have ended."""
-    found = set()
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                state = f.read().rsplit(")", 1)[1].split()[0]
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
-                cmdline = f.read()
-        except OSError:
-            continue
-        if state != "Z" and b"up_symk" in cmdline:
-            found.add(int(pid))
-    return found
-
-
 @GENERATORS
 def test_plans_are_valid_and_distinct(planner):
     plans = list(planner.plans(DOMAIN, PROBLEM, 4, 60))
@@ -116,18 +100,14 @@ def test_symk_default_forward_search_gives_the_same_plans_every_run():
     assert runs[0] == runs[1]
 
 
-def test_symk_timeout_raises_and_leaves_no_process(tmp_path, monkeypatch):
+def test_symk_timeout_raises_and_leaves_no_process(tmp_path, monkeypatch, marked_processes):
     monkeypatch.chdir(tmp_path)  # the Fast Downward driver would write output.sas here
     domain, problem = _puzzle()
-    before = _live_symk_processes()
     t0 = time.monotonic()
     with pytest.raises(PlannerTimeout):
         list(SymKPlanner().plans(domain, problem, 1, 2.0))
     assert time.monotonic() - t0 < 6
-    deadline = time.monotonic() + 2
-    while _live_symk_processes() - before and time.monotonic() < deadline:
-        time.sleep(0.1)
-    assert not _live_symk_processes() - before
+    assert marked_processes(within=2) == []
     assert list(tmp_path.iterdir()) == []
 
 
