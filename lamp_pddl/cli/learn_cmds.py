@@ -17,7 +17,8 @@ def _cmd_learn(args: argparse.Namespace) -> int:
         raise InputError("--precondition-fraction", f"{args.precondition_fraction} is outside (0.5, 1]",
                          "give a fraction above 0.5 (1.0 = the paper's intersection)")
     cfg = LearnConfig(seed=args.seed, max_demos=args.max_demos,
-                      actions=ActionConfig(precondition_fraction=args.precondition_fraction),
+                      actions=ActionConfig(precondition_fraction=args.precondition_fraction,
+                                           exclusions=not args.strips),
                       holding_relations=not args.no_holding, empty_relations=not args.no_holding)
     model, stats = learn(args.demos, cfg, quiet=args.quiet)
     out = write_model(model, args.output, render_report(model, stats))
@@ -60,6 +61,10 @@ def add_commands(sub) -> None:
     p.add_argument("--no-holding", action="store_true",
                    help="invent no holding_<gripper>_<type> or empty_<gripper> relations from the recorded grasp "
                         "(the paper's vocabulary)")
+    p.add_argument("--strips", action="store_true",
+                   help="a plain STRIPS domain.pddl: leave out the conditional effects that take a body off every "
+                        "other table (or marker) when an action puts it on one (for planners without "
+                        ":conditional-effects)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     p.add_argument("--json", action="store_true", help="machine-readable summary")
     p.set_defaults(func=_cmd_learn)

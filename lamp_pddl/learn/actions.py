@@ -26,7 +26,12 @@
    to), then the paper's pruning:
    drop atoms that mention no changed object *and* whose predicate never changes in any
    demonstration (static context such as where a table stands).
-6. **Parameters** in the order they first appear in the alphanumerically sorted atoms; every
+6. **Exclusions**: an added relation to a piece of scenery (or a marker) also resets the mover's
+   relations to every other piece (marker of that type): the vocabulary relates a body to its
+   nearest one only (:meth:`~lamp_pddl.learn.relations.Vocabulary.exclusions`), so "the can on
+   table 4" means "on no counter", although placing it names no counter. Printed as
+   ``forall``/``when`` (:class:`~lamp_pddl.pddl.structs.Reset`).
+7. **Parameters** in the order they first appear in the alphanumerically sorted atoms; every
    pair of same-type parameters must be distinct objects.
 
 Atoms are plain ``(predicate, (arg, ...))`` tuples here; :mod:`lamp_pddl.learn.model` turns the
@@ -52,6 +57,9 @@ class ActionConfig:
     require the base at the table (true before 82 of 99 placements)."""
     split_by_grasp: bool = True
     """Cluster by the grasp a changed object is held in, too (see the module docstring)."""
+    exclusions: bool = True
+    """Give actions the resets their added scenery relations imply (module docstring, item 6);
+    False keeps the domain STRIPS (no conditional effects) for planners without them."""
 
 
 @dataclass(frozen=True)
@@ -69,7 +77,7 @@ class InventedAction:
     resets: tuple[tuple[str, str, str, int, tuple[tuple[str, str], ...]], ...] = ()
     """Universal side effects ``(predicate, none predicate, variable, position, unless)`` with
     ``unless`` of ``(holding predicate, variable)``, as :class:`~lamp_pddl.pddl.structs.Reset`:
-    written by hand in an expert model; the learner invents none."""
+    the learner's come from the vocabulary's exclusions (module docstring, item 6)."""
 
 
 @dataclass(frozen=True)
@@ -178,10 +186,12 @@ def lift_transition(tr: Transition, types: dict[str, str], none_preds: set[str],
 
 def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: set[str], robot: set[str],
                    families: dict[str, tuple[str, ...]], cfg: ActionConfig = ActionConfig(),
-                   static: frozenset[str] = frozenset(), grasps: frozenset[str] = frozenset()
+                   static: frozenset[str] = frozenset(), grasps: frozenset[str] = frozenset(),
+                   exclusions: dict[str, tuple[int, tuple[tuple[str, str, int], ...]]] | None = None
                    ) -> list[InventedAction]:
     """Cluster, intersect, prune and name actions (see the module docstring). ``grasps``: the
-    relations of holding regions (a gripper holding an object in one particular grasp)."""
+    relations of holding regions (a gripper holding an object in one particular grasp);
+    ``exclusions``: :meth:`~lamp_pddl.learn.relations.Vocabulary.exclusions`."""
     clusters: dict[tuple, list[tuple[Atom, ...]]] = {}
     var_types: dict[str, str] = {}
     changing_preds: set[str] = set()
@@ -218,11 +228,25 @@ def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: s
             for v in args:
                 if v not in params:
                     params.append(v)
+        resets = implied_resets(add, exclusions or {}) if cfg.exclusions else ()
         actions.append(InventedAction("", tuple((v, var_types[v]) for v in params), tuple(sorted(pre, key=_pddl)),
                                       tuple(sorted(add, key=_pddl)), tuple(sorted(delete, key=_pddl)),
-                                      len(members), tuple(changed_vars)))
+                                      len(members), tuple(changed_vars), resets))
     return [InventedAction(f"a{k}", a.parameters, a.preconditions, a.add_effects, a.delete_effects, a.support,
-                           a.changed) for k, a in enumerate(actions, start=1)]
+                           a.changed, a.resets) for k, a in enumerate(actions, start=1)]
+
+
+def implied_resets(add, exclusions: dict[str, tuple[int, tuple[tuple[str, str, int], ...]]]) -> tuple:
+    """The resets (``InventedAction.resets`` entries) the added atoms imply: for an added
+    ``table_can_2(?table_p1, ?can_p1)``, every ``counter_can_k`` and ``table_can_k`` of
+    ``?can_p1`` to an object that is not a parameter becomes the none relation."""
+    out = set()
+    for p, args in add:
+        if p not in exclusions:
+            continue
+        where, ruled = exclusions[p]
+        out |= {(q, none, args[where], pos, ()) for q, none, pos in ruled}
+    return tuple(sorted(out))
 
 
 def _pddl(atom: Atom) -> str:

@@ -123,7 +123,7 @@ def learn(root: str | Path, cfg: LearnConfig = LearnConfig(), quiet: bool = True
                        for k, r in enumerate(pv.regions, start=1) if r.channel == 1)
     actions = invent_actions(trans, {o.name: o.type for o in objects}, vocab.none_predicates(),
                              {o.name for o in objects if o.role == ROBOT}, families, acfg,
-                             frozenset(o.name for o in objects if o.role == STATIC), grasps)
+                             frozenset(o.name for o in objects if o.role == STATIC), grasps, vocab.exclusions())
     t = stage("actions", t)
     bar.close()
 

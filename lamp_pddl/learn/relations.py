@@ -94,6 +94,46 @@ class Vocabulary:
         out += [(empty_name(t), (t,)) for t in self.empty_types]
         return out
 
+    def exclusions(self) -> dict[str, tuple[int, tuple[tuple[str, str, int], ...]]]:
+        """Per region relation with a fixed body on one side: the position of the other body (the
+        *mover*) in it, and the relations it rules out for the mover, as ``(relation, its none
+        relation, the mover's position in that relation)``.
+
+        Why: :meth:`labels` relates a mover to its nearest piece of scenery only (and to the
+        nearest marker of each marker type; :func:`nearest_static_mask`), so "can5 on table4"
+        implies "can5 in no region of the counter or of another table" in every state this
+        vocabulary abstracts. A learned action names only the bodies the demos saw change:
+        placing a can on a table names no counter, so without this the model keeps believing
+        the can is on the counter it was fetched from, and plans fetch it there again. The
+        learner turns these into :class:`~lamp_pddl.pddl.structs.Reset` effects.
+        """
+        def fixed_side(pv: PairVocabulary) -> int | None:
+            sides = [s for s in (0, 1) if self.objects[pv.table.pairs[0][s]].role == STATIC]
+            return sides[0] if len(sides) == 1 else None
+
+        def group(o: LearnerObject) -> tuple:
+            return ("marker", o.type) if o.marker else ("scenery",)
+
+        out: dict[str, tuple[int, tuple[tuple[str, str, int], ...]]] = {}
+        for pv in self.pairs:
+            side = fixed_side(pv)
+            if side is None:
+                continue
+            fixed, mover = self.objects[pv.table.pairs[0][side]], self.objects[pv.table.pairs[0][1 - side]]
+            ruled = []
+            for other in self.pairs:
+                s = fixed_side(other)
+                if s is None:
+                    continue
+                o_fixed, o_mover = self.objects[other.table.pairs[0][s]], self.objects[other.table.pairs[0][1 - s]]
+                if o_mover.type != mover.type or group(o_fixed) != group(fixed):
+                    continue
+                t = other.table.types
+                ruled += [(relation_name(t, k), relation_name(t, 0), 1 - s) for k in range(1, len(other.regions) + 1)]
+            for k in range(1, len(pv.regions) + 1):
+                out[relation_name(pv.table.types, k)] = (1 - side, tuple(sorted(ruled)))
+        return out
+
     def _has_free(self, pv: PairVocabulary) -> bool:
         return self.objects[pv.table.pairs[0][0]].role != STATIC
 

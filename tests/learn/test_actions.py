@@ -155,3 +155,19 @@ def test_a_symmetric_effect_numbers_the_held_object_the_same_in_every_transition
     assert len(held) == 1  # kept by the intersection: every demo held the same variable
     rest = ({"plank_p1", "plank_p2"} - set(held)).pop()
     assert ("loc_plank_1", ("loc_extra_p1", rest)) in pre
+
+
+def test_placing_a_cup_on_a_table_takes_it_off_every_other_table_and_counter():
+    """A put-down names one table; the vocabulary's exclusions add that the cup is then in no
+    region of any other table or the counter, which no one-table demo shows."""
+    down = [(i, [0, 1], list(reversed(_lift_trace(cup, "2")))) for i, cup in enumerate(("cup1", "cup2"))]
+    exclusions = {"table_can_1": (1, (("counter_can_1", "counter_can_0", 1), ("table_can_1", "table_can_0", 1)))}
+    put, = invent_actions(transitions(down), TYPES, NONE, ROBOT, FAMILIES, ActionConfig(min_support=2), STATIC,
+                          exclusions=exclusions)
+    assert put.add_effects == (("table_can_1", ("table_p1", "can_p1")),)
+    assert put.resets == (("counter_can_1", "counter_can_0", "can_p1", 1, ()),
+                          ("table_can_1", "table_can_0", "can_p1", 1, ()))
+    plain, = invent_actions(transitions(down), TYPES, NONE, ROBOT, FAMILIES,
+                            ActionConfig(min_support=2, exclusions=False), STATIC, exclusions=exclusions)
+    assert plain.resets == ()
+

@@ -17,22 +17,6 @@ from lamp_pddl.learn.report import render_report
 MODEL_FILES = ("domain.pddl", "model.json", "regions.npz")
 
 
-@pytest.fixture(scope="module")
-def packing(tmp_path_factory):
-    from lamp_pddl.demos import DemoConfig, generate_dataset
-
-    root = tmp_path_factory.mktemp("packing") / "ds"
-    generate_dataset(DemoConfig("packing", 40, seed=3, jobs=2), root, quiet=True)
-    return root
-
-
-@pytest.fixture(scope="module")
-def packing_model(packing, tmp_path_factory):
-    out = tmp_path_factory.mktemp("model") / "m"
-    assert main(["learn", str(packing), "-o", str(out), "--quiet"]) == 0
-    return out
-
-
 def test_packing_model_has_the_papers_shape(packing_model):
     model = load_model(packing_model)
     names = {n for n, _ in model.predicate_signatures()}
@@ -228,3 +212,31 @@ def test_decoding_a_code_by_its_layout_names_every_column_as_codes_lays_them_out
         assert v.decode(np.array(labels + on.tolist(), np.int16)) == want
     with pytest.raises(ValueError, match="another vocabulary"):
         v.decode(np.zeros(len(columns) + len(flags) + 1, np.int16))
+
+
+def test_putting_a_can_in_the_box_takes_it_off_the_table_in_the_printed_and_applied_model(packing, packing_model,
+                                                                                          tmp_path):
+    """The learned put-in-box names no table; its exclusion reset says the can left it."""
+    from lamp_pddl.pddl.structs import Object
+
+    model = load_model(packing_model)
+    into = [a for a in model.actions if any(p == "box_can_1" for p, _ in a.add_effects)]
+    assert into and all(any(r[:2] == ("table_can_1", "table_can_0") for r in a.resets) for a in into)
+    domain = model.to_domain()
+    op = domain.operator_named(into[0].name)
+    assert "(forall (" in op.pddl() and ":conditional-effects" in domain.requirements
+    preds = {p.name: p for p in domain.predicates}
+    objs = {v.name: Object(v.name.replace("?", "").replace("_", ""), v.type) for v in op.parameters}
+    step = op.ground(tuple(objs[v.name] for v in op.parameters))
+    can = next(o for o in step.objects if o.type.name == "can")
+    table = Object("table1", next(t for t in domain.types if t.name == "table"))
+    after = step.apply(frozenset(step.preconditions) | {preds["table_can_1"](table, can)})
+    assert preds["table_can_0"](table, can) in after and preds["table_can_1"](table, can) not in after
+    assert preds["box_can_1"](next(o for o in step.objects if o.type.name == "box"), can) in after
+    # --strips: the same actions without the resets, a domain without conditional effects
+    assert main(["learn", str(packing), "-o", str(tmp_path / "strips"), "--quiet", "--strips"]) == 0
+    strips = load_model(tmp_path / "strips")
+    assert [a.add_effects for a in strips.actions] == [a.add_effects for a in model.actions]
+    assert not any(a.resets for a in strips.actions)
+    text = (tmp_path / "strips" / "domain.pddl").read_text()
+    assert "forall" not in text and ":conditional-effects" not in text
