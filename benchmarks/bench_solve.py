@@ -4,7 +4,8 @@ For each domain it learns a model from ``DATA/<domain><n>`` (generated first if 
 bench_learn), solves the domain's test tasks (``--tasks`` names, default all; one list may name tasks
 of several domains, each domain solving the ones it has) with the chosen plan
 generators, and prints one row per (task, model, generator): status, objects, plan length, plans tried,
-samples, and seconds split into abstraction, task planning, refinement and total. Every solved
+samples, and seconds split into abstraction, task planning, refinement, validation (of a solved
+plan) and total. Every solved
 trajectory has passed the validator (the solver validates before it reports ``solved``).
 ``--models learned,expert`` also solves every task with the domain's hand-written expert model
 (``domains/<name>/expert``, the STAMP baseline) and prints the learned/expert total-time ratio.
@@ -42,7 +43,7 @@ def main() -> None:
         if unknown:
             ap.error(f"no test task {', '.join(unknown)} in {', '.join(domains)} (lamp-pddl problem DOMAIN --list)")
     print(f"{'domain':<8} {'task':<22} {'model':<7} {'topk':<8} {'status':<18} {'objs':>4} {'plan':>4} {'plans':>5} "
-          f"{'samples':>7} {'abstr':>6} {'plan s':>7} {'refine':>7} {'total':>7}")
+          f"{'samples':>7} {'abstr':>6} {'plan s':>7} {'refine':>7} {'valid':>6} {'total':>7}")
     for name in domains:
         tasks = get_domain(name).test_tasks()
         names = list(tasks) if wanted is None else [t for t in wanted if t in tasks]
@@ -69,7 +70,8 @@ def main() -> None:
                     totals[kind] = t["total"] if r.status == "solved" else None
                     print(f"{name:<8} {tname:<22} {kind:<7} {topk:<8} {r.status:<18} {r.n_objects:>4} "
                           f"{len(r.plan):>4} {r.plans_tried:>5} {r.samples:>7} {t['abstraction']:>6.2f} "
-                          f"{t['task_planning']:>7.2f} {t['refinement']:>7.2f} {t['total']:>7.2f}", flush=True)
+                          f"{t['task_planning']:>7.2f} {t['refinement']:>7.2f} {t.get('validation', 0.0):>6.2f} "
+                          f"{t['total']:>7.2f}", flush=True)
                 if totals.get("learned") and totals.get("expert"):
                     print(f"{name:<8} {tname:<22} learned/expert total time {totals['learned'] / totals['expert']:.2f}")
 

@@ -291,7 +291,11 @@ class Solver:
         result.plan = plan
         backend.set_state(task.initial)
         self.progress.phase = "validating"
+        t = time.monotonic()
         check = validate_trajectory(backend, traj, task=task)
+        # after the deadline too (a solve's timeout bounds the search, not the final check), so
+        # its time is reported on its own: a 100-step Cafe plan has 30,000 steps to check
+        result.times["validation"] = time.monotonic() - t
         result.validation = check.to_dict()
         result.status = "solved" if check.valid else "refinement_failed"
         if not check.valid:

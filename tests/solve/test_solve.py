@@ -51,7 +51,10 @@ def test_two_cans_solved_and_the_written_trajectory_passes_the_validator(model_d
     result = json.loads((out / "result.json").read_text())
     assert result["status"] == "solved" and result["n_objects"] == 2
     assert result["plan_length"] == len((out / "plan.txt").read_text().splitlines()) >= 8
-    assert set(result["times"]) == {"abstraction", "task_planning", "refinement", "total"}
+    times = result["times"]
+    assert set(times) == {"abstraction", "task_planning", "refinement", "validation", "total"}
+    assert 0 < times["validation"] < times["total"]
+    assert times["total"] >= times["abstraction"] + times["task_planning"] + times["refinement"] + times["validation"]
     assert result["code"] == code_digest()
     assert (out / "problem.pddl").read_text().startswith("(define (problem")
     # an independent check of the files, through the CLI
