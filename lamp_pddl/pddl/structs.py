@@ -8,7 +8,8 @@ or ``PYTHONHASHSEED``. Conversion to unified-planning (planners, PDDL files) is 
 :mod:`lamp_pddl.pddl.up_bridge`. Learned classifiers and samplers are not stored here; other
 modules look them up by predicate name.
 
-Semantics: typed STRIPS with negative preconditions, plus the solver's :class:`Reset` effects. ``Type.parent`` None means ``object``.
+Semantics: typed STRIPS with negative preconditions, plus :class:`Reset` effects (the learner's
+exclusions, the solver's repairs). ``Type.parent`` None means ``object``.
 An argument fits a parameter type when its type is that type or a descendant. An atom built
 without a domain knows only each type's direct parent, so it accepts what it cannot decide;
 Domain and Problem check every atom again against the full hierarchy.
@@ -207,7 +208,9 @@ class Reset:
 
     Why: a learned action names only the objects whose relations changed in the demos. Driving the
     base to one can also takes every other can out of reach, which one-can demos cannot show; the
-    solver adds the resets it observes while refining (:mod:`lamp_pddl.solve.repair`). Printed as
+    solver adds the resets it observes while refining (:mod:`lamp_pddl.solve.repair`). Putting a
+    can on one table takes it off every other one, which the learner knows from its vocabulary
+    (:meth:`lamp_pddl.learn.relations.Vocabulary.exclusions`). Printed as
     ``(forall (?o - t) (when ...))``, so an operator with resets needs conditional effects.
     """
 

@@ -11,7 +11,7 @@ relation is between a step object (the base) and an object outside the step, the
 the drive and reports what it lost. The solver lifts each lost relation to a :class:`Reset` of
 the action ("every other can in region k of the base leaves it": ``forall`` + ``when``) and
 replans from the real state with the repaired actions, which no longer promise the shortcut.
-Repairs live for one solve; the exported ``domain.pddl`` stays the learned STRIPS model.
+Repairs live for one solve; the exported ``domain.pddl`` stays the learned model.
 """
 from __future__ import annotations
 
