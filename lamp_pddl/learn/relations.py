@@ -36,7 +36,7 @@ from lamp_pddl.geometry import relative_arrays
 from lamp_pddl.learn.objects import STATIC, LearnerObject
 from lamp_pddl.learn.relposes import fold_primary, grasp_channel
 from lamp_pddl.learn.regions import Region
-from lamp_pddl.learn.samples import PairTable, demo_pair_features, nearest_static_mask
+from lamp_pddl.learn.samples import PairTable, demo_pair_features, nearest_static_mask, reference_group
 
 Atom = tuple[str, tuple[str, ...]]
 
@@ -111,9 +111,6 @@ class Vocabulary:
             sides = [s for s in (0, 1) if self.objects[pv.table.pairs[0][s]].role == STATIC]
             return sides[0] if len(sides) == 1 else None
 
-        def group(o: LearnerObject) -> tuple:
-            return ("marker", o.type) if o.marker else ("scenery",)
-
         out: dict[str, tuple[int, tuple[tuple[str, str, int], ...]]] = {}
         for pv in self.pairs:
             side = fixed_side(pv)
@@ -126,7 +123,7 @@ class Vocabulary:
                 if s is None:
                     continue
                 o_fixed, o_mover = self.objects[other.table.pairs[0][s]], self.objects[other.table.pairs[0][1 - s]]
-                if o_mover.type != mover.type or group(o_fixed) != group(fixed):
+                if o_mover.type != mover.type or reference_group(o_fixed) != reference_group(fixed):
                     continue
                 t = other.table.types
                 ruled += [(relation_name(t, k), relation_name(t, 0), 1 - s) for k in range(1, len(other.regions) + 1)]

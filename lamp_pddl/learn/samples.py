@@ -70,6 +70,12 @@ def _box_distance(obj: LearnerObject, pose: np.ndarray, points: np.ndarray) -> n
     return np.linalg.norm(excess, axis=-1)
 
 
+def reference_group(o: LearnerObject) -> tuple:
+    """The fixed bodies that compete to be a body's reference (:func:`nearest_static_mask`):
+    the markers of one type among themselves, every other piece of scenery together."""
+    return ("marker", o.type) if o.marker else ("scenery",)
+
+
 def nearest_static_mask(objects: tuple[LearnerObject, ...], table: PairTable, poses: np.ndarray) -> np.ndarray:
     """``(steps, pairs)``: False where the static side is not the body's nearest static reference.
 
@@ -85,10 +91,7 @@ def nearest_static_mask(objects: tuple[LearnerObject, ...], table: PairTable, po
         first = objects[table.pairs[0][side]]
         if first.role != STATIC:
             continue
-        if first.marker:
-            peers = [k for k, o in enumerate(objects) if o.marker and o.type == first.type]
-        else:
-            peers = [k for k, o in enumerate(objects) if o.role == STATIC and not o.marker]
+        peers = [k for k, o in enumerate(objects) if o.role == STATIC and reference_group(o) == reference_group(first)]
         if len(peers) < 2:
             continue
         size = np.array([np.prod(np.asarray(objects[k].half_extents) + 1e-9) for k in peers])
