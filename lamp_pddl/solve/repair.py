@@ -70,6 +70,22 @@ def with_resets(domain, resets: dict[str, frozenset]):
     return Domain(domain.name, domain.types, domain.predicates, ops, domain.constants)
 
 
+def without_learned_resets(domain, repairs: dict[str, frozenset]):
+    """``domain`` with only the repairs' resets: the learner's exclusions left out.
+
+    The exclusions are true of every demonstration, but together with a repair they can leave
+    a heuristic search without guidance: on a learned Cafe replan, lama-first found a plan in
+    1.3 s with the exclusions alone and in 0.1 s with the drive repair alone, and none in 150 s
+    with both. Without them plans may promise that a can left the counter still stands there;
+    refinement finds that out and replans, as it did before the learner had them.
+    """
+    from lamp_pddl.pddl.structs import Domain
+
+    ops = tuple(replace(op, resets=tuple(r for r in op.resets if r in repairs.get(op.name, ())))
+                for op in domain.operators)
+    return Domain(domain.name, domain.types, domain.predicates, ops, domain.constants)
+
+
 def reset_atoms(step, atoms: set, body: dict[str, str]) -> tuple[set, set]:
     """What a repaired plan step's resets delete and add among abstraction ``atoms``
     (``(predicate, bodies)``); ``body`` maps PDDL object names to body names."""

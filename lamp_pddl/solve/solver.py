@@ -11,6 +11,10 @@ learned model admits no plan (or none within ``plan_share`` of the remaining tim
 relaxation step remains), precondition atoms are dropped -- the free relations first, then
 predicate by predicate, least supported by the demonstrations first -- and the relaxed model is
 planned again; refinement rejects what is geometrically infeasible.
+
+**Learned resets** (the learner's exclusions) are left out of planning for the rest of a solve
+when a replan or first plan finds nothing with them within its share of the remaining time
+(:func:`~lamp_pddl.solve.repair.without_learned_resets`; ``learned_resets_dropped``).
 """
 from __future__ import annotations
 
@@ -32,7 +36,7 @@ from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.relaxation import relax, relaxation_order
-from lamp_pddl.solve.repair import describe, resets_for, with_resets
+from lamp_pddl.solve.repair import describe, resets_for, with_resets, without_learned_resets
 from lamp_pddl.task import physical_objects
 
 
@@ -48,6 +52,9 @@ class SolveConfig:
     learned model's dead ends can keep Fast Downward searching for the whole timeout)."""
     max_replans: int = 24
     replan_k: int = 3
+    replan_share: float = 0.1
+    """While the planning model still has the learner's resets, a replan's first plan gets this
+    share of the remaining time; none by then, and the solve goes on without them."""
     min_plan_share: float = 0.25
     """Least fraction of the remaining time a plan's refinement may go without reaching a new
     step before the next plan is tried (its stall limit; a plan that keeps advancing goes on)."""
@@ -75,6 +82,8 @@ class SolveResult:
     """Operators no robot motion can carry out, left out of planning (:mod:`lamp_pddl.solve.realizable`)."""
     repairs: dict[str, frozenset] = field(default_factory=dict)
     """Operator name -> the resets refinement showed it has (:mod:`lamp_pddl.solve.repair`)."""
+    learned_resets_dropped: bool = False
+    """The learner's resets were left out of planning: no plan with them came within a share of the time."""
 
     @property
     def n_repairs(self) -> int:
@@ -88,6 +97,7 @@ class SolveResult:
                 "dropped_goals": list(self.dropped_goals),
                 "unrealizable_actions": list(self.unrealizable),
                 "repairs": sorted(describe(op, r) for op, rs in self.repairs.items() for r in rs),
+                "learned_resets_dropped": self.learned_resets_dropped,
                 "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
                 "detail": self.detail}
 
@@ -137,25 +147,32 @@ class Solver:
                                                           "seed": cfg.seed}))
         self.progress.result, self.progress.refiner = result, refiner
         order = relaxation_order(self.model, domain)
+        learned_resets = any(op.resets for op in domain.operators)
         steps = 0
         dropped: list[str] = []
         while True:
-            planning_domain = with_resets(relax(domain, set(dropped)) if dropped else domain, result.repairs)
+            model_domain = without_learned_resets(domain, {}) if result.learned_resets_dropped else domain
+            planning_domain = with_resets(relax(model_domain, set(dropped)) if dropped else model_domain,
+                                          result.repairs)
             found_any = False
-            repairs_before = result.n_repairs
+            model_before = (result.n_repairs, result.learned_resets_dropped)
             bound = _rebind(problem, planning_domain)
             first = None
             self.progress.phase = "task planning"
             if steps < min(cfg.max_relaxations, len(order)):
                 # a relaxation step remains: a first plan within a share of the time, or relax
                 t = time.monotonic()
-                first = self._first_plan(planning_domain, bound, max(1.0, (deadline - t) * cfg.plan_share), result)
+                first, late = self._first_plan(planning_domain, bound, max(1.0, (deadline - t) * cfg.plan_share))
                 times["task_planning"] += time.monotonic() - t
                 if first is not None:
                     result.detail = ""  # a slower level's "no plan within ..." is history now
                 else:
+                    result.detail = late or ""
                     if time.monotonic() > deadline:
                         return self._end(result, "timeout", dropped, t0, refiner)
+                    if late and learned_resets and not result.learned_resets_dropped:
+                        result.learned_resets_dropped = True  # the cheaper simplification first
+                        continue
                     dropped += order[steps]
                     steps += 1
                     continue
@@ -181,7 +198,7 @@ class Solver:
                     # further plans mostly repeat the first one's prefix, and a plan cut off while
                     # it still advances wastes what it sampled
                     share = (deadline - t) * max(1.0 / max(1, cfg.k - result.plans_tried + 1), cfg.min_plan_share)
-                    ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share)
+                    ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share, learned_resets)
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
                     self.progress.phase = "task planning"
                     times["refinement"] += time.monotonic() - t
@@ -190,7 +207,7 @@ class Solver:
                         return self._finish(result, done[0], done[1], backend, task, dropped, t0)
                     if time.monotonic() > deadline and result.plans_tried < cfg.k:
                         return self._end(result, "timeout", dropped, t0, refiner)
-                    if result.n_repairs > repairs_before:
+                    if (result.n_repairs, result.learned_resets_dropped) != model_before:
                         break  # the rest of these plans may rely on what the repair took away
                     t = time.monotonic()
                 times["task_planning"] += time.monotonic() - t
@@ -198,8 +215,8 @@ class Solver:
                 times["task_planning"] += time.monotonic() - t
                 result.detail = str(exc)
                 return self._end(result, "timeout", dropped, t0, refiner)
-            if found_any and result.n_repairs > repairs_before:
-                continue  # plan again with the repaired actions, at the same relaxation
+            if found_any and (result.n_repairs, result.learned_resets_dropped) != model_before:
+                continue  # plan again with the repaired (or simplified) actions, at the same relaxation
             if found_any:
                 return self._end(result, "refinement_failed", dropped, t0, refiner)
             if steps >= min(cfg.max_relaxations, len(order)) or time.monotonic() > deadline:
@@ -208,14 +225,14 @@ class Solver:
             dropped += order[steps]
             steps += 1
 
-    def _first_plan(self, domain, problem, timeout: float, result: SolveResult):
-        """The planner's first plan within ``timeout``, or None (none exists, or none in time)."""
+    def _first_plan(self, domain, problem, timeout: float):
+        """``(plan, None)``: the planner's first plan within ``timeout``; ``(None, None)``: there
+        is none; ``(None, why)``: none came in time."""
         plans = self.planner.plans(domain, problem, 1, timeout)
         try:
-            return next(iter(plans), None)
+            return next(iter(plans), None), None
         except PlannerTimeout as exc:
-            result.detail = str(exc)
-            return None
+            return None, str(exc)
         finally:
             close = getattr(plans, "close", None)
             if close is not None:
@@ -250,8 +267,10 @@ class Solver:
                 domain = ctx.domain
                 tried: set[tuple[str, ...]] = set()  # per domain: a repair changes what a plan predicts
                 here = _rebind_init(ctx.problem, domain, now.init)
-                for plan2 in self.planner.plans(*block_steps(domain, here, ctx.blocked), self.config.replan_k,
-                                                max(1.0, ctx.deadline - time.monotonic())):
+                stream = self._replans(ctx, *block_steps(domain, here, ctx.blocked), result)
+                if stream is None:
+                    continue  # the learner's resets are out: plan again without them
+                for plan2 in stream:
                     plan2 = reduce_plan(unblocked(plan2, domain), here.init, here.goal)
                     if _seen(tried, plan2):
                         continue
@@ -268,6 +287,28 @@ class Solver:
                     return None
         except PlannerTimeout:
             return None
+
+    def _replans(self, ctx: "_Context", domain, problem, result: SolveResult):
+        """The replans from ``problem``'s state, or None after leaving the learner's resets out.
+
+        While they are in, the first plan must come within ``replan_share`` of the remaining time
+        (a search they leave without guidance would otherwise take all of it); further plans have
+        all of it, as without them. Raises :class:`PlannerTimeout` when no plan comes in time."""
+        cfg = self.config
+
+        def plans():
+            return self.planner.plans(domain, problem, cfg.replan_k, max(1.0, ctx.deadline - time.monotonic()))
+
+        if not ctx.learned_resets or result.learned_resets_dropped:
+            return plans()
+        first, late = self._first_plan(domain, problem, max(1.0, (ctx.deadline - time.monotonic()) * cfg.replan_share))
+        if first is not None:
+            return _after(first, plans)
+        if late is None or time.monotonic() > ctx.deadline:
+            return iter(())
+        result.learned_resets_dropped = True
+        ctx.domain = without_learned_resets(ctx.domain, result.repairs)
+        return None
 
     def _end(self, result: SolveResult, status: str, dropped, t0, refiner) -> SolveResult:
         self.progress.phase = "done"
@@ -316,6 +357,8 @@ class _Context:
     backend: Any
     stall: float | None = None
     """Seconds a refinement may go without reaching a new step (see :meth:`Refiner.refine`)."""
+    learned_resets: bool = False
+    """The model's actions have resets of the learner's (see :attr:`SolveResult.learned_resets_dropped`)."""
     blocked: list = field(default_factory=list)
     """Ground steps refinement showed cannot follow their predecessor (:mod:`lamp_pddl.solve.blocked`)."""
 

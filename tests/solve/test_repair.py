@@ -5,7 +5,7 @@ import pytest
 from lamp_pddl.pddl.structs import Problem
 from lamp_pddl.solve.planners import OneshotPlanner
 from lamp_pddl.solve.refine import Refiner
-from lamp_pddl.solve.repair import describe, liftable, resets_for, with_resets
+from lamp_pddl.solve.repair import describe, liftable, resets_for, with_resets, without_learned_resets
 from lamp_pddl.solve.targets import _interleave
 from lamp_pddl.solve.relaxation import relax
 
@@ -51,6 +51,9 @@ def test_a_drive_that_loses_a_needed_can_is_taken_reported_and_lifted(reach):
     resets = resets_for(domain, "drive", refiner.observed[1])
     assert [describe("drive", r) for r in resets] == ["drive: base_can_1 -> base_can_0 for every other can"]
     repaired = with_resets(domain, {"drive": resets})
+    # leaving a model's learned resets out keeps those a solve observed
+    assert without_learned_resets(repaired, {"drive": resets}).operator_named("drive").resets == tuple(resets)
+    assert without_learned_resets(repaired, {}) == domain
     assert relax(repaired, {"base_can_0"}).operator_named("drive").resets == repaired.operator_named("drive").resets
     # the learned model promised both cans in reach; the repaired one knows better (real FD)
     near = domain.predicate_named("base_can_1")

@@ -95,7 +95,7 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
     from types import SimpleNamespace
 
     from lamp_pddl.solve.planners import PlannerTimeout
-    from lamp_pddl.solve.solver import SolveResult, Solver, _after, _seen
+    from lamp_pddl.solve.solver import Solver, _after, _seen
 
     closed = []
 
@@ -109,9 +109,7 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
             finally:
                 closed.append(timeout)
 
-    result = SolveResult("unsolvable", 1)
-    assert Solver(None, Slow())._first_plan(None, None, 7.0, result) is None
-    assert result.detail == "no plan within 7 s" and closed == [7.0]
+    assert Solver(None, Slow())._first_plan(None, None, 7.0) == (None, "no plan within 7 s") and closed == [7.0]
     step = lambda name: SimpleNamespace(pddl=lambda: f"({name})")  # noqa: E731
     first = [step("a"), step("b")]
     again, other = [step("a"), step("b")], [step("c")]
@@ -130,3 +128,45 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
     # a plan with the steps of one refined already (from the same state) is not refined again
     tried = set()
     assert not _seen(tried, first) and _seen(tried, again) and not _seen(tried, other) and _seen(tried, other)
+
+
+def test_a_replan_the_learned_resets_keep_from_coming_in_time_goes_on_without_them(tmp_path):
+    # a fake generator standing in for a search the learner's resets leave without guidance:
+    # it finds nothing in time while an operator has a reset the solve did not observe itself
+    from types import SimpleNamespace
+
+    from hand_models import REACH_EXPERT, cafe_two_cans
+    from lamp_pddl.solve.planners import PlannerTimeout
+    from lamp_pddl.solve.repair import resets_for, with_resets
+    from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver, _Context
+
+    _, _, _, domain, problem = cafe_two_cans(tmp_path, REACH_EXPERT)
+    learned = with_resets(domain, {"drive": resets_for(domain, "drive", (("base_can_1", 0, 0),))})
+    asked = []
+
+    class StallsOnLearnedResets:
+        name = "stalls"
+
+        def plans(self, d, p, k, timeout):
+            asked.append((k, round(timeout), any(op.resets for op in d.operators)))
+            if any(op.resets for op in d.operators):
+                raise PlannerTimeout(f"no plan within {timeout:.0f} s")
+            yield [SimpleNamespace(pddl=lambda: "(drive base1 can1)")]
+
+    solver = Solver(None, StallsOnLearnedResets(), config=SolveConfig(replan_k=3, replan_share=0.1))
+    ctx = _Context(None, learned, problem, None, time.monotonic() + 100, None, learned_resets=True)
+    result = SolveResult("unsolvable", 2)
+    assert solver._replans(ctx, ctx.domain, problem, result) is None
+    assert result.learned_resets_dropped and result.to_json()["learned_resets_dropped"]
+    assert not any(op.resets for op in ctx.domain.operators)  # the learned ones are out
+    assert asked == [(1, 10, True)]  # the first plan within a tenth of the 100 s left
+    assert [[s.pddl() for s in plan] for plan in solver._replans(ctx, ctx.domain, problem, result)] == \
+        [["(drive base1 can1)"]]
+    assert asked[1] == (3, 100, False)  # then the whole time, as without learned resets
+    # a reset the solve observed itself stays in when the learned ones go
+    result2 = SolveResult("unsolvable", 2, repairs={"drive": learned.operator_named("drive").resets})
+    ctx2 = _Context(None, learned, problem, None, time.monotonic() + 100, None, learned_resets=True)
+    assert solver._replans(ctx2, learned, problem, result2) is None
+    assert ctx2.domain.operator_named("drive").resets == learned.operator_named("drive").resets
+    with pytest.raises(PlannerTimeout):  # and with nothing left to leave out, a timeout is one
+        list(solver._replans(ctx2, ctx2.domain, problem, result2))
