@@ -345,12 +345,16 @@ class TargetSampler:
         return out
 
     def _leave_targets(self, state: WorldState) -> list[Pose]:
+        """The hand 3-15 cm up, a little aside. Holding something, the highest lifts come first:
+        what the robot carries off must clear the furniture it drives up to next (a Dinner glass
+        lifted 5 cm off the side table hits the higher dining table's edge at every base pose
+        the drive there samples), and which step comes next is the plan's business, not this one's."""
         g = self._links(state)[self.gripper]
-        out = []
-        for _ in range(self.cfg.candidates):
-            d = np.array([self.rng.uniform(-0.08, 0.08), self.rng.uniform(-0.08, 0.08), self.rng.uniform(0.03, 0.15)])
-            out.append(Pose(tuple(np.array(g.position) + d), g.quaternion))
-        return out
+        lifts = [np.array([self.rng.uniform(-0.08, 0.08), self.rng.uniform(-0.08, 0.08), self.rng.uniform(0.03, 0.15)])
+                 for _ in range(self.cfg.candidates)]
+        if state.held.get(self.gripper) is not None:
+            lifts.sort(key=lambda d: -d[2])
+        return [Pose(tuple(np.array(g.position) + d), g.quaternion) for d in lifts]
 
 
 def _upright(pose: Pose, tolerance: float = 0.1) -> bool:
