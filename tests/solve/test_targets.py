@@ -99,3 +99,30 @@ def test_room_counts_pack_probes_in_order_as_one_pass_per_probe_does():
         assert got == _room_naive(probes, occupied, cands, 0.066, 0.02)
         assert max(got) > 1 or n_probes < 2 or n_occ > 10
     assert room_counts(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((2, 3)), 0.1, 0.1) == [0, 0]
+
+
+def test_a_held_body_is_lifted_highest_first_and_an_empty_hand_keeps_the_samplers_order():
+    # the drive after a lift must clear the furniture it approaches (a Dinner glass lifted 5 cm
+    # off the side table hit the dining table's edge at every base pose the drive sampled)
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.expert import load_any_model
+    from lamp_pddl.registry import create_backend
+    from lamp_pddl.scene import WorldState
+    from lamp_pddl.solve.abstraction import TaskView
+    from lamp_pddl.solve.refine import Refiner
+
+    task = get_domain("keva").test_task("pi_tower_9")
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(load_any_model("expert:keva"), task.scene, b.link_frames, b.grippers)
+    hand = b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
+    held = WorldState(dict(task.initial.poses), task.initial.joints, {b.grippers[0]: "plank1"})
+
+    def lifts(state):
+        refiner = Refiner(b, view)  # the same seed: the same random draws
+        return [t.position[2] - hand.position[2] for t in refiner._leave_targets(state)]
+
+    free, carried = lifts(task.initial), lifts(held)
+    assert len(free) == Refiner(b, view).cfg.candidates and min(free) >= 0.03 - 1e-9 and max(free) <= 0.15 + 1e-9
+    assert free != sorted(free, reverse=True)  # an empty hand: the sampler's order
+    assert carried == sorted(free, reverse=True)  # holding: the same lifts, highest first
