@@ -167,7 +167,7 @@ class Solver:
                 if first is not None:
                     result.detail = ""  # a slower level's "no plan within ..." is history now
                 else:
-                    result.detail = late or ""
+                    result.detail = late or result.detail
                     if time.monotonic() > deadline:
                         return self._end(result, "timeout", dropped, t0, refiner)
                     if late and learned_resets and not result.learned_resets_dropped:

@@ -346,9 +346,9 @@ class TargetSampler:
 
     def _leave_targets(self, state: WorldState) -> list[Pose]:
         """The hand 3-15 cm up, a little aside. Holding something, the highest lifts come first:
-        what the robot carries off must clear the furniture it drives up to next (a Dinner glass
-        lifted 5 cm off the side table hits the higher dining table's edge at every base pose
-        the drive there samples), and which step comes next is the plan's business, not this one's."""
+        what the robot carries off must clear the furniture it may drive up to next (a Dinner
+        glass lifted a few cm off the side table hit the higher dining table's edge at most base
+        poses the drive there sampled, try after try), whatever the next step is."""
         g = self._links(state)[self.gripper]
         lifts = [np.array([self.rng.uniform(-0.08, 0.08), self.rng.uniform(-0.08, 0.08), self.rng.uniform(0.03, 0.15)])
                  for _ in range(self.cfg.candidates)]
