@@ -107,28 +107,20 @@ class Vocabulary:
         the can is on the counter it was fetched from, and plans fetch it there again. The
         learner turns these into :class:`~lamp_pddl.pddl.structs.Reset` effects.
         """
-        def fixed_side(pv: PairVocabulary) -> int | None:
-            sides = [s for s in (0, 1) if self.objects[pv.table.pairs[0][s]].role == STATIC]
-            return sides[0] if len(sides) == 1 else None
-
-        out: dict[str, tuple[int, tuple[tuple[str, str, int], ...]]] = {}
+        # (pair vocabulary, the mover's position, (reference group, mover type)) of every pair
+        # with exactly one fixed side
+        fixed = []
         for pv in self.pairs:
-            side = fixed_side(pv)
-            if side is None:
-                continue
-            fixed, mover = self.objects[pv.table.pairs[0][side]], self.objects[pv.table.pairs[0][1 - side]]
-            ruled = []
-            for other in self.pairs:
-                s = fixed_side(other)
-                if s is None:
-                    continue
-                o_fixed, o_mover = self.objects[other.table.pairs[0][s]], self.objects[other.table.pairs[0][1 - s]]
-                if o_mover.type != mover.type or reference_group(o_fixed) != reference_group(fixed):
-                    continue
-                t = other.table.types
-                ruled += [(relation_name(t, k), relation_name(t, 0), 1 - s) for k in range(1, len(other.regions) + 1)]
+            sides = [s for s in (0, 1) if self.objects[pv.table.pairs[0][s]].role == STATIC]
+            if len(sides) == 1:
+                f, m = (self.objects[pv.table.pairs[0][s]] for s in (sides[0], 1 - sides[0]))
+                fixed.append((pv, 1 - sides[0], (reference_group(f), m.type)))
+        out: dict[str, tuple[int, tuple[tuple[str, str, int], ...]]] = {}
+        for pv, mover, group in fixed:
+            ruled = sorted((relation_name(o.table.types, k), relation_name(o.table.types, 0), pos)
+                           for o, pos, g in fixed if g == group for k in range(1, len(o.regions) + 1))
             for k in range(1, len(pv.regions) + 1):
-                out[relation_name(pv.table.types, k)] = (1 - side, tuple(sorted(ruled)))
+                out[relation_name(pv.table.types, k)] = (mover, tuple(ruled))
         return out
 
     def _has_free(self, pv: PairVocabulary) -> bool:

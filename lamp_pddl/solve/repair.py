@@ -62,12 +62,9 @@ def resets_for(domain, operator_name: str, items) -> frozenset:
 
 def with_resets(domain, resets: dict[str, frozenset]):
     """``domain`` with each named operator's resets extended by ``resets[name]``."""
-    from lamp_pddl.pddl.structs import Domain
-
     if not resets:
         return domain
-    ops = tuple(replace(op, resets=tuple(set(op.resets) | set(resets.get(op.name, ())))) for op in domain.operators)
-    return Domain(domain.name, domain.types, domain.predicates, ops, domain.constants)
+    return _resets_replaced(domain, lambda op: set(op.resets) | set(resets.get(op.name, ())))
 
 
 def without_learned_resets(domain, repairs: dict[str, frozenset]):
@@ -79,10 +76,14 @@ def without_learned_resets(domain, repairs: dict[str, frozenset]):
     with both. Without them plans may promise that a can left the counter still stands there;
     refinement finds that out and replans, as it did before the learner had them.
     """
+    return _resets_replaced(domain, lambda op: [r for r in op.resets if r in repairs.get(op.name, ())])
+
+
+def _resets_replaced(domain, resets_of):
+    """``domain`` with each operator's resets ``resets_of(operator)``."""
     from lamp_pddl.pddl.structs import Domain
 
-    ops = tuple(replace(op, resets=tuple(r for r in op.resets if r in repairs.get(op.name, ())))
-                for op in domain.operators)
+    ops = tuple(replace(op, resets=tuple(resets_of(op))) for op in domain.operators)
     return Domain(domain.name, domain.types, domain.predicates, ops, domain.constants)
 
 
