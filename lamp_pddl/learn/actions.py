@@ -17,6 +17,15 @@
    end from an edge grasp and one laid flat from a top grasp both "put the plank at its goal";
    as one action their intersected preconditions name no grasp, so a plan would stand a plank
    on end from the top grasp, which the demos never did.
+   **Robot poses.** When a robot part moves relative to the scenery, the cluster gets one action
+   per pose the rest of the robot keeps relative to it (its pair relations to the moving part
+   that hold before and after) seen in at least ``min_support`` transitions; each has the whole
+   cluster's preconditions plus its pose. The demonstrator drives with the arm tucked when the
+   hand is empty and in a carrying pose when it holds a bowl or a glass; as one "drive" action
+   the intersection kept none of the three poses, and plans drove with the arm still reaching
+   over the table they had just served. The preconditions stay the whole cluster's because a
+   sub-cluster's own intersection keeps coincidences (every empty-handed Cafe drive left a can
+   just placed in front of the base, so such a drive would need "a can in reach" first).
 4. **Effects**: the cluster's sets; an added pair relation also deletes the pair's other
    relations (they are mutually exclusive), so the action is correct from any state.
 5. **Preconditions**: the atoms of at least ``precondition_fraction`` of the lifted pre-states
@@ -57,6 +66,8 @@ class ActionConfig:
     require the base at the table (true before 82 of 99 placements)."""
     split_by_grasp: bool = True
     """Cluster by the grasp a changed object is held in, too (see the module docstring)."""
+    split_by_robot_pose: bool = True
+    """Cluster by the robot's own unchanged pair relations, too (see the module docstring)."""
     exclusions: bool = True
     """Give actions the resets their added scenery relations imply (module docstring, item 6);
     False keeps the domain STRIPS (no conditional effects) for planners without them."""
@@ -192,7 +203,7 @@ def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: s
     """Cluster, intersect, prune and name actions (see the module docstring). ``grasps``: the
     relations of holding regions (a gripper holding an object in one particular grasp);
     ``exclusions``: :meth:`~lamp_pddl.learn.relations.Vocabulary.exclusions`."""
-    clusters: dict[tuple, list[tuple[Atom, ...]]] = {}
+    clusters: dict[tuple, list[tuple[tuple[Atom, ...], tuple[Atom, ...]]]] = {}  # key -> (pose, pre-state)
     var_types: dict[str, str] = {}
     changing_preds: set[str] = set()
     for tr in trans:
@@ -200,13 +211,15 @@ def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: s
         if cfg.split_by_grasp and grasps:
             moved = {v for _, args in key[0] + key[1] for v in args}
             key = key + (tuple(a for a in pre if a[0] in grasps and a[1][-1] in moved),)
-        clusters.setdefault(key, []).append(pre)
+        pose = _robot_pose(key, pre, {mapping[o] for o in robot if o in mapping},
+                           {mapping[o] for o in static if o in mapping}) if cfg.split_by_robot_pose else ()
+        clusters.setdefault(key, []).append((pose, pre))
         for o, v in mapping.items():
             var_types[v] = types[o]
         changing_preds |= {p for p, _ in tr.after ^ tr.before}
     actions = []
     for key in sorted(clusters):
-        members = clusters[key]
+        members = [m for _, m in clusters[key]]
         if len(members) < cfg.min_support:
             continue
         add, dele = key[:2]
@@ -216,24 +229,51 @@ def invent_actions(trans: list[Transition], types: dict[str, str], none_preds: s
             for a in set(m):
                 counts[a] = counts.get(a, 0) + 1
         need = cfg.precondition_fraction * len(members) - 1e-9
-        pre = {a for a, c in counts.items() if c >= need}
-        pre = {a for a in pre if (set(a[1]) & set(changed_vars)) or a[0] in changing_preds}
-        delete = set(dele)
-        for p, args in add:
-            delete |= {(q, args) for q in families.get(p, ()) if q != p}
-        delete -= set(add)
-        atoms = sorted(pre | set(add) | delete, key=_pddl)
-        params: list[str] = []
-        for _, args in atoms:
-            for v in args:
-                if v not in params:
-                    params.append(v)
-        resets = implied_resets(add, exclusions or {}) if cfg.exclusions else ()
-        actions.append(InventedAction("", tuple((v, var_types[v]) for v in params), tuple(sorted(pre, key=_pddl)),
-                                      tuple(sorted(add, key=_pddl)), tuple(sorted(delete, key=_pddl)),
-                                      len(members), tuple(changed_vars), resets))
+        shared = {a for a, c in counts.items() if c >= need}
+        shared = {a for a in shared if (set(a[1]) & set(changed_vars)) or a[0] in changing_preds}
+        poses: dict[tuple, int] = {}
+        for pose, _ in clusters[key]:
+            poses[pose] = poses.get(pose, 0) + 1
+        kept = sorted(p for p, c in poses.items() if p and c >= cfg.min_support)
+        for pose in kept or [()]:
+            support = poses[pose] if kept else len(members)
+            rivals = {(q, args) for p, args in pose for q in families.get(p, (p,))}
+            actions.append(_action(add, dele, (shared - rivals) | set(pose), support, changed_vars, var_types,
+                                   families, implied_resets(add, exclusions or {}) if cfg.exclusions else ()))
     return [InventedAction(f"a{k}", a.parameters, a.preconditions, a.add_effects, a.delete_effects, a.support,
                            a.changed, a.resets) for k, a in enumerate(actions, start=1)]
+
+
+def _action(add, dele, pre: set, support: int, changed_vars: list[str], var_types: dict[str, str],
+            families: dict[str, tuple[str, ...]], resets: tuple) -> InventedAction:
+    """One unnamed action: preconditions ``pre``, the cluster's effects plus the deletes of the
+    added relations' mutually exclusive siblings, parameters in first-appearance order."""
+    delete = set(dele)
+    for p, args in add:
+        delete |= {(q, args) for q in families.get(p, ()) if q != p}
+    delete -= set(add)
+    atoms = sorted(pre | set(add) | delete, key=_pddl)
+    params: list[str] = []
+    for _, args in atoms:
+        for v in args:
+            if v not in params:
+                params.append(v)
+    return InventedAction("", tuple((v, var_types[v]) for v in params), tuple(sorted(pre, key=_pddl)),
+                          tuple(sorted(add, key=_pddl)), tuple(sorted(delete, key=_pddl)),
+                          support, tuple(changed_vars), resets)
+
+
+def _robot_pose(key: LiftedKey, pre: tuple[Atom, ...], robot_vars: set[str], static_vars: set[str]) -> tuple[Atom, ...]:
+    """When a robot part moves relative to the scenery (a changed relation to a static body, as
+    when the base drives to a table), the lifted pre-state atoms relating another robot part to
+    it that the transition does not delete: the arm's pose relative to the driving base. Nothing
+    for the arm moving relative to a base that stays (its pose relative to the base is what the
+    move changes, within a region or not), nor when only other bodies move (a block off a tower
+    in front of the robot)."""
+    add, dele = key[0], key[1]
+    movers = {v for _, args in add + dele if set(args) & static_vars for v in args if v in robot_vars}
+    return tuple(a for a in pre if len(a[1]) == 2 and set(a[1]) <= robot_vars and a[1][0] in movers
+                 and a not in dele)
 
 
 def implied_resets(add, exclusions: dict[str, tuple[int, tuple[tuple[str, str, int], ...]]]) -> tuple:

@@ -171,3 +171,47 @@ def test_placing_a_cup_on_a_table_takes_it_off_every_other_table_and_counter():
                             ActionConfig(min_support=2, exclusions=False), STATIC, exclusions=exclusions)
     assert plain.resets == ()
 
+
+
+def _drive_trace(arm: str, extra: bool):
+    """The base drives to the table with the arm in ``arm`` relative to it (tucked, or carrying);
+    ``extra``: a cup stands in front of the base as it leaves (a coincidence of where it came from)."""
+    pose = {("base_gripper_" + arm, ("base", "gripper"))}
+    front = {("base_can_1", ("base", "cup1"))} if extra else set()
+    return [frozenset(pose | front | {("base_table_0", ("base", "table"))}),
+            frozenset(pose | front | {("base_table_1", ("base", "table"))})]
+
+
+def test_a_drive_becomes_one_action_per_arm_pose_with_the_whole_clusters_preconditions():
+    # the Dinner demonstrator drives tucked with an empty hand and in a carrying pose otherwise;
+    # one "drive" action whose intersection names no pose let plans drive with the arm out
+    families = FAMILIES | {n: ("base_gripper_0", "base_gripper_1", "base_gripper_2")
+                           for n in ("base_gripper_0", "base_gripper_1", "base_gripper_2")}
+    families |= {n: ("base_table_0", "base_table_1") for n in ("base_table_0", "base_table_1")}
+    families |= {n: ("base_can_0", "base_can_1") for n in ("base_can_0", "base_can_1")}
+    runs = [("1", True), ("1", True), ("1", True), ("2", False), ("2", False), ("2", False), ("0", False)]
+    traces = [(i, [0, 1], _drive_trace(arm, extra)) for i, (arm, extra) in enumerate(runs)]
+    split = invent_actions(transitions(traces), TYPES, NONE, ROBOT, families, ActionConfig(min_support=2), STATIC)
+    poses = {p for a in split for p, _ in a.preconditions if p.startswith("base_gripper_")}
+    assert len(split) == 2 and poses == {"base_gripper_1", "base_gripper_2"}  # the one-off pose is no action
+    assert sorted(a.support for a in split) == [3, 3]
+    for a in split:  # one pose each, and the cup in front (3 of 7) is no precondition of either
+        assert len([p for p, _ in a.preconditions if p.startswith("base_gripper_")]) == 1
+        assert not any(p.startswith("base_can_") for p, _ in a.preconditions)
+        assert a.add_effects == (("base_table_1", ("base_p1", "table_p1")),)
+    merged = invent_actions(transitions(traces), TYPES, NONE, ROBOT, families,
+                            ActionConfig(min_support=2, split_by_robot_pose=False), STATIC)
+    assert len(merged) == 1 and not any(p.startswith("base_gripper_") for p, _ in merged[0].preconditions)
+
+
+def test_an_arm_move_is_not_split_by_the_arms_own_pose():
+    # only a part moving relative to the scenery splits: the gripper leaving the table with the
+    # base standing still keeps no pose relative to a moving part
+    families = FAMILIES | {n: ("gripper_table_0", "gripper_table_1") for n in ("gripper_table_0", "gripper_table_1")}
+    traces = []
+    for i, arm in enumerate(["1", "1", "0", "0"]):
+        pose = frozenset({("base_gripper_" + arm, ("base", "gripper"))})
+        traces.append((i, [0, 1], [pose | {("gripper_table_1", ("gripper", "table"))},
+                                   pose | {("gripper_table_0", ("gripper", "table"))}]))
+    acts = invent_actions(transitions(traces), TYPES, NONE, ROBOT, families, ActionConfig(min_support=2), STATIC)
+    assert len(acts) == 1 and acts[0].support == 4
