@@ -8,7 +8,11 @@ fail (or need a whole-body reach that loses "at the table", which a later releas
 So a drive followed by an arm move tries first the base poses from which arm-only IK reaches one
 of the move's own sampled targets that would give the move its effects with the base there. The
 check is a few short IK solves per candidate, with no motion planning; a drive with no reaching
-candidate falls back to the others, in their order.
+candidate falls back to the others, in their order. The move looked ahead to is the first one
+that places something relative to a body that stays put (:meth:`MobileReach._look_ahead`): the
+Dinner demos lower the carried bowl (a move relative to the base alone, reached from anywhere)
+between the drive and the placement at the goal, and a lookahead to the lowering parked the base
+where the goal was out of reach.
 
 An arm move the arm cannot reach from where the base stands is a whole-body reach; where IK puts
 the base is checked on the abstraction before any motion is planned.
@@ -67,6 +71,28 @@ class MobileReach:
             else:
                 deferred.append(pose)
         yield from deferred
+
+    def _look_ahead(self, plan: list, i: int, state: WorldState):
+        """The step a drive at ``plan[i]`` should look ahead to: the first later arm move that
+        puts a body in a region of one that stays put, skipping moves relative to the robot or
+        the held body alone; ``plan[i + 1]`` when a grasp, release or drive comes first."""
+        held = state.held.get(self.gripper)
+        for step in plan[i + 1:]:
+            if any(a.predicate.name.startswith("holding_") for a in (*step.add_effects, *step.delete_effects)):
+                break
+            stays = False
+            for atom in sorted(step.add_effects, key=lambda a: a.pddl()):
+                if len(atom.objects) != 2:
+                    continue
+                a, b = (self._body[o.name] for o in atom.objects)
+                if self._region_atom(atom.predicate.name, a, b) is None:
+                    continue
+                if self._is_base(a) and b not in (self.gripper, held):
+                    return plan[i + 1]  # another drive
+                stays = stays or self._stays(a, held) or self._stays(b, held)
+            if stays:
+                return step
+        return plan[i + 1] if i + 1 < len(plan) else None
 
     def _next_targets(self, after, state: WorldState) -> list[Pose] | None:
         """``after``'s targets worth reaching: of up to ``lookahead_scan`` of them, spread over

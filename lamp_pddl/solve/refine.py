@@ -166,7 +166,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
             self._then = [0, 0]
             seg = self._attempt(plan[i], states[i], later[i],
                                 self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set(),
-                                plan[i + 1] if i + 1 < n else None)
+                                self._look_ahead(plan, i, states[i]))
             if seg is None:
                 blocked[i] += self._then[0] > 0 and self._then[1] == 0
                 continue
@@ -238,7 +238,8 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
     def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set = frozenset(),
                  after=None) -> Segment | None:
         """One try at ``step``; ``then``: what a release right after it must add (see
-        :meth:`_predicted_many`); ``after``: the next plan step (a drive looks ahead to it)."""
+        :meth:`_predicted_many`); ``after``: the later step a drive looks ahead to
+        (:meth:`~lamp_pddl.solve.reach.MobileReach._look_ahead`)."""
         self.backend.set_state(state)
         # what the model predicts a drive leaves alone and a later step needs must survive it (a
         # drive to the table that loses the can from reach would break the pick after it). Only

@@ -64,6 +64,14 @@ class TargetSampler:
         leaves = not region_atoms and any(
             len(a.objects) == 2 and a.predicate.name.endswith("_0") and self._is_base(body[a.objects[0].name])
             and body[a.objects[1].name] not in (self.gripper, held) for a in step.add_effects)
+        # a step that only makes room in a region of the base ("room in front for another
+        # bowl") is the first bit of a drive in the demos: the base backs off a little, the bowl
+        # just placed slides to the region's edge. Moving the arm cannot make that room, and a
+        # whole-body reach doing it by accident loses the tucked arm the next drive needs
+        nudges = bool(step.add_effects) and all(
+            a.predicate.name.startswith("free_") and self._is_base(body[a.objects[0].name]) for a in step.add_effects)
+        if nudges:
+            return "drive", self._base_leave_targets(state, (0.05, 0.4), np.pi / 6)
         if drives or leaves:  # the base reaches a region, or leaves a surface
             kept = []
             for name, args in sorted(keep):
@@ -327,9 +335,11 @@ class TargetSampler:
                     return self._named(step.add_effects)
         return set()
 
-    def _base_leave_targets(self, state: WorldState) -> list[Pose]:
-        """Base poses 0.4-1.2 m from where it stands, backing away from what it faces (the demos
-        drive off to anywhere; what must hold there is checked on each candidate)."""
+    def _base_leave_targets(self, state: WorldState, distance: tuple[float, float] = (0.4, 1.2),
+                            turn: float = np.pi) -> list[Pose]:
+        """Base poses 0.4-1.2 m (``distance``) from where it stands, backing away from what it
+        faces, turned by up to ``turn`` (the demos drive off to anywhere; what must hold there is
+        checked on each candidate)."""
         links = self._links(state)
         here = next(links[n] for n in links if n != self.gripper and n in self.view.vocabulary.index
                     and self._is_base(n))
@@ -338,14 +348,14 @@ class TargetSampler:
         out = []
         for _ in range(self.cfg.candidates):
             heading = yaw + np.pi + self.rng.uniform(-np.pi / 2, np.pi / 2)
-            d = self.rng.uniform(0.4, 1.2)
-            turn = yaw + self.rng.uniform(-np.pi, np.pi)
+            d = self.rng.uniform(*distance)
+            facing = yaw + self.rng.uniform(-turn, turn)
             out.append(Pose((x + d * np.cos(heading), y + d * np.sin(heading), 0.0),
-                            (0.0, 0.0, float(np.sin(turn / 2)), float(np.cos(turn / 2)))))
+                            (0.0, 0.0, float(np.sin(facing / 2)), float(np.cos(facing / 2)))))
         return out
 
     def _leave_targets(self, state: WorldState) -> list[Pose]:
-        """The hand 3-15 cm up, a little aside. Holding something, the highest lifts come first:
+        """The hand 3-15 cm up, a little aside, then 3-15 cm any way. Holding something, the highest lifts come first:
         what the robot carries off must clear the furniture it may drive up to next (a Dinner
         glass lifted a few cm off the side table hit the higher dining table's edge at most base
         poses the drive there sampled, try after try), whatever the next step is."""
@@ -354,7 +364,12 @@ class TargetSampler:
                  for _ in range(self.cfg.candidates)]
         if state.held.get(self.gripper) is not None:
             lifts.sort(key=lambda d: -d[2])
-        return [Pose(tuple(np.array(g.position) + d), g.quaternion) for d in lifts]
+        # then 3-15 cm in any direction: from a carrying pose close to the body the arm may
+        # reach no higher (the Dinner bowl carried 85 cm above the base), and whole-body IK,
+        # the only other way out, moves the base off the table the next placement needs
+        ways = self.rng.normal(size=(self.cfg.candidates, 3))
+        ways *= self.rng.uniform(0.03, 0.15, size=(self.cfg.candidates, 1)) / np.linalg.norm(ways, axis=1, keepdims=True)
+        return [Pose(tuple(np.array(g.position) + d), g.quaternion) for d in [*lifts, *ways]]
 
 
 def _upright(pose: Pose, tolerance: float = 0.1) -> bool:

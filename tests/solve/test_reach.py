@@ -1,8 +1,13 @@
 """Mobile-base reach: a drive looks ahead to the arm move after it (real Tiago, IK, OMPL)."""
+from types import SimpleNamespace
+from typing import NamedTuple
+
 import numpy as np
 import pytest
 
+from lamp_pddl.solve.reach import MobileReach
 from lamp_pddl.solve.refine import RefineConfig, Refiner
+from lamp_pddl.solve.targets import TargetSampler
 
 from hand_models import LOOKAHEAD_EXPERT, cafe_two_cans  # noqa: E402
 
@@ -115,3 +120,76 @@ def test_an_arm_move_tries_first_the_targets_that_would_keep_what_later_steps_ne
     # only within a window of the first targets: looking through all would cost a pass over all
     assert ordered(2, at_table) == "bacde"
     assert ordered(24, set()) == "abcde"
+
+
+class _Named(NamedTuple):
+    name: str
+
+
+class _Atom(NamedTuple):
+    predicate: _Named
+    objects: tuple
+
+    def pddl(self) -> str:
+        return "(%s %s)" % (self.predicate.name, " ".join(o.name for o in self.objects))
+
+
+def _atom(name: str, *args: str) -> _Atom:
+    return _Atom(_Named(name), tuple(_Named(a) for a in args))
+
+
+def _step(name: str, adds=(), deletes=()):
+    return SimpleNamespace(name=name, add_effects=frozenset(adds), delete_effects=frozenset(deletes))
+
+
+class _Looker(MobileReach, TargetSampler):
+    """The parts of a refiner that decide what a drive looks ahead to, over a Dinner-like
+    vocabulary: base, gripper, bowl, dining table, goal location."""
+    gripper = "gripper"
+    _body = {n: n for n in ("base", "gripper", "bowl", "table", "goal", "cup")}
+
+    def _region_atom(self, name, a, b):
+        return None if name.startswith(("free_", "holding_")) or name.endswith("_0") else name
+
+    def _is_base(self, name):
+        return name == "base"
+
+    def _stays(self, name, held):
+        return name not in ("base", "gripper") and name != held
+
+    def _base_leave_targets(self, state, distance=(0.4, 1.2), turn=np.pi):
+        return [("leave", distance, turn)]
+
+    def _leave_targets(self, state):
+        return [("hand",)]
+
+
+def test_a_drive_looks_ahead_past_moves_relative_to_the_robot_to_the_placement():
+    # Dinner: drive to the table, lower the carried bowl (relative to the base only), place it at
+    # the goal. Looking ahead to the lowering parked the base where the goal was out of reach.
+    state = SimpleNamespace(held={"gripper": "bowl"})
+    drive = _step("drive", [_atom("base_table_2", "base", "table")])
+    lower = _step("lower", [_atom("base_bowl_0", "base", "bowl"), _atom("base_gripper_0", "base", "gripper"),
+                            _atom("free_base_bowl_1", "base")])
+    place = _step("place", [_atom("loc_bowl_1", "goal", "bowl"), _atom("table_bowl_1", "table", "bowl"),
+                            _atom("base_bowl_2", "base", "bowl")])
+    looker = _Looker()
+    assert looker._look_ahead([drive, lower, place], 0, state) is place
+    assert looker._look_ahead([drive, place, lower], 0, state) is place
+    # a release, a grasp or another drive first: the next step, as before
+    release = _step("release", deletes=[_atom("holding_gripper_bowl", "gripper", "bowl")])
+    assert looker._look_ahead([drive, lower, release, place], 0, state) is lower
+    again = _step("drive2", [_atom("base_table_1", "base", "table")])
+    assert looker._look_ahead([drive, lower, again, place], 0, state) is lower
+    assert looker._look_ahead([drive, lower], 0, state) is lower
+    assert looker._look_ahead([drive], 0, state) is None
+
+
+def test_a_step_that_only_makes_room_in_front_of_the_base_is_a_short_drive():
+    # the demos' first bit of driving off: the bowl just placed slides to the region's edge; an
+    # arm move cannot make that room, and a whole-body one lost the tucked arm
+    state = SimpleNamespace(held={})
+    room = _step("room", [_atom("free_base_bowl_2", "base")])
+    assert _Looker()._plan_step(room, state) == ("drive", [("leave", (0.05, 0.4), np.pi / 6)])
+    hand_room = _step("hand_room", [_atom("free_gripper_bowl_1", "gripper")])
+    assert _Looker()._plan_step(hand_room, state) == ("move", [("hand",)])

@@ -118,11 +118,39 @@ def test_a_held_body_is_lifted_highest_first_and_an_empty_hand_keeps_the_sampler
     hand = b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
     held = WorldState(dict(task.initial.poses), task.initial.joints, {b.grippers[0]: "plank1"})
 
-    def lifts(state):
+    n = Refiner(b, view).cfg.candidates
+
+    def moves(state):
         refiner = Refiner(b, view)  # the same seed: the same random draws
-        return [t.position[2] - hand.position[2] for t in refiner._leave_targets(state)]
+        return [np.array(t.position) - np.array(hand.position) for t in refiner._leave_targets(state)]
+
+    def lifts(state):
+        return [float(d[2]) for d in moves(state)[:n]]
 
     free, carried = lifts(task.initial), lifts(held)
-    assert len(free) == Refiner(b, view).cfg.candidates and min(free) >= 0.03 - 1e-9 and max(free) <= 0.15 + 1e-9
+    assert len(free) == n and min(free) >= 0.03 - 1e-9 and max(free) <= 0.15 + 1e-9
     assert free != sorted(free, reverse=True)  # an empty hand: the sampler's order
     assert carried == sorted(free, reverse=True)  # holding: the same lifts, highest first
+
+
+def test_after_the_lifts_the_hand_may_leave_any_way():
+    # from a carrying pose close to the body the arm reaches no higher (the Dinner bowl), and a
+    # whole-body reach, the only other way out, moved the base off the table the placement needed
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.expert import load_any_model
+    from lamp_pddl.registry import create_backend
+    from lamp_pddl.solve.abstraction import TaskView
+    from lamp_pddl.solve.refine import Refiner
+
+    task = get_domain("keva").test_task("pi_tower_9")
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(load_any_model("expert:keva"), task.scene, b.link_frames, b.grippers)
+    hand = b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
+    refiner = Refiner(b, view)
+    n = refiner.cfg.candidates
+    ways = np.array([t.position for t in refiner._leave_targets(task.initial)][n:]) - np.array(hand.position)
+    assert len(ways) == n
+    lengths = np.linalg.norm(ways, axis=1)
+    assert lengths.min() >= 0.03 - 1e-9 and lengths.max() <= 0.15 + 1e-9
+    assert (ways[:, 2] < 0).any() and (np.abs(ways[:, :2]).max(axis=1) > 0.08).any()  # down, and further aside
