@@ -67,7 +67,7 @@ class ActionConfig:
     split_by_grasp: bool = True
     """Cluster by the grasp a changed object is held in, too (see the module docstring)."""
     split_by_robot_pose: bool = True
-    """Cluster by the robot's own unchanged pair relations, too (see the module docstring)."""
+    """One action per pose the arm keeps relative to a driving base (module docstring, item 3)."""
     exclusions: bool = True
     """Give actions the resets their added scenery relations imply (module docstring, item 6);
     False keeps the domain STRIPS (no conditional effects) for planners without them."""

@@ -15,7 +15,8 @@ between the drive and the placement at the goal, and a lookahead to the lowering
 where the goal was out of reach.
 
 An arm move the arm cannot reach from where the base stands is a whole-body reach; where IK puts
-the base is checked on the abstraction before any motion is planned.
+the base is checked on the abstraction before any motion is planned. Drives away from where the
+base stands (to leave a table, or to make room in front of it) sample their poses here too.
 
 Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses its backend, cfg, rng, stats, gripper,
 ``_plan_step``, ``_predicted_iter``, ``_with_base``, ``_base_seed``, ``_kept_base_seed``, ``_move``,
@@ -93,6 +94,25 @@ class MobileReach:
             if stays:
                 return step
         return plan[i + 1] if i + 1 < len(plan) else None
+
+    def _base_leave_targets(self, state: WorldState, distance: tuple[float, float] = (0.4, 1.2),
+                            turn: float = np.pi) -> list[Pose]:
+        """Base poses 0.4-1.2 m (``distance``) from where it stands, backing away from what it
+        faces, turned by up to ``turn`` (the demos drive off to anywhere; what must hold there is
+        checked on each candidate)."""
+        links = self._links(state)
+        here = next(links[n] for n in links if n != self.gripper and n in self.view.vocabulary.index
+                    and self._is_base(n))
+        (x, y, _), q = here.position, here.quaternion
+        yaw = float(np.arctan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] ** 2 + q[2] ** 2)))
+        out = []
+        for _ in range(self.cfg.candidates):
+            heading = yaw + np.pi + self.rng.uniform(-np.pi / 2, np.pi / 2)
+            d = self.rng.uniform(*distance)
+            facing = yaw + self.rng.uniform(-turn, turn)
+            out.append(Pose((x + d * np.cos(heading), y + d * np.sin(heading), 0.0),
+                            (0.0, 0.0, float(np.sin(facing / 2)), float(np.cos(facing / 2)))))
+        return out
 
     def _next_targets(self, after, state: WorldState) -> list[Pose] | None:
         """``after``'s targets worth reaching: of up to ``lookahead_scan`` of them, spread over

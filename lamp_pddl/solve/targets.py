@@ -5,8 +5,9 @@ motion (grasp, release, drive, arm move) and candidate poses, best first: region
 composed with the reference body's pose (the grasp transform kept while holding), spins of
 symmetric held objects, placements ranked by the room they leave, and "leave" targets for
 steps that only exit regions, and where a mobile base should stand to reach a target. It
-needs ``view``, ``cfg``, ``rng``, ``gripper``, ``backend``, ``_body``, ``_links`` and
-``_base_joints`` from the class it is mixed into (:class:`~lamp_pddl.solve.refine.Refiner`).
+needs ``view``, ``cfg``, ``rng``, ``gripper``, ``backend``, ``_body``, ``_links``,
+``_base_joints`` and ``_base_leave_targets`` from the class it is mixed into
+(:class:`~lamp_pddl.solve.refine.Refiner`).
 """
 from __future__ import annotations
 
@@ -335,30 +336,12 @@ class TargetSampler:
                     return self._named(step.add_effects)
         return set()
 
-    def _base_leave_targets(self, state: WorldState, distance: tuple[float, float] = (0.4, 1.2),
-                            turn: float = np.pi) -> list[Pose]:
-        """Base poses 0.4-1.2 m (``distance``) from where it stands, backing away from what it
-        faces, turned by up to ``turn`` (the demos drive off to anywhere; what must hold there is
-        checked on each candidate)."""
-        links = self._links(state)
-        here = next(links[n] for n in links if n != self.gripper and n in self.view.vocabulary.index
-                    and self._is_base(n))
-        (x, y, _), q = here.position, here.quaternion
-        yaw = float(np.arctan2(2 * (q[3] * q[2] + q[0] * q[1]), 1 - 2 * (q[1] ** 2 + q[2] ** 2)))
-        out = []
-        for _ in range(self.cfg.candidates):
-            heading = yaw + np.pi + self.rng.uniform(-np.pi / 2, np.pi / 2)
-            d = self.rng.uniform(*distance)
-            facing = yaw + self.rng.uniform(-turn, turn)
-            out.append(Pose((x + d * np.cos(heading), y + d * np.sin(heading), 0.0),
-                            (0.0, 0.0, float(np.sin(facing / 2)), float(np.cos(facing / 2)))))
-        return out
-
     def _leave_targets(self, state: WorldState) -> list[Pose]:
-        """The hand 3-15 cm up, a little aside, then 3-15 cm any way. Holding something, the highest lifts come first:
-        what the robot carries off must clear the furniture it may drive up to next (a Dinner
-        glass lifted a few cm off the side table hit the higher dining table's edge at most base
-        poses the drive there sampled, try after try), whatever the next step is."""
+        """The hand 3-15 cm up, a little aside, then 3-15 cm any way. Holding something, the
+        highest lifts come first: what the robot carries off must clear the furniture it may
+        drive up to next (a Dinner glass lifted a few cm off the side table hit the higher dining
+        table's edge at most base poses the drive there sampled, try after try), whatever the
+        next step is."""
         g = self._links(state)[self.gripper]
         lifts = [np.array([self.rng.uniform(-0.08, 0.08), self.rng.uniform(-0.08, 0.08), self.rng.uniform(0.03, 0.15)])
                  for _ in range(self.cfg.candidates)]
