@@ -1,5 +1,6 @@
 """Candidate targets: merging the candidate lists of a step's regions, ordering equivalent turns."""
 import numpy as np
+import pytest
 
 from lamp_pddl.geometry import Pose, quat_from_axis_angle
 from lamp_pddl.solve.targets import TargetSampler, _interleave, _upright, room_counts
@@ -101,31 +102,35 @@ def test_room_counts_pack_probes_in_order_as_one_pass_per_probe_does():
     assert room_counts(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((2, 3)), 0.1, 0.1) == [0, 0]
 
 
-def test_a_held_body_is_lifted_highest_first_and_an_empty_hand_keeps_the_samplers_order():
-    # the drive after a lift must clear the furniture it approaches (a Dinner glass lifted 5 cm
-    # off the side table hit the dining table's edge at every base pose the drive sampled)
+@pytest.fixture(scope="module")
+def keva_hand():
+    """A real backend and the Keva expert's view on the pi tower, and the hand's pose
+    there: what the leave-target tests sample from."""
     from lamp_pddl.domains import get_domain
     from lamp_pddl.expert import load_any_model
     from lamp_pddl.registry import create_backend
-    from lamp_pddl.scene import WorldState
     from lamp_pddl.solve.abstraction import TaskView
-    from lamp_pddl.solve.refine import Refiner
 
     task = get_domain("keva").test_task("pi_tower_9")
     b = create_backend()
     b.load(task.scene)
     view = TaskView.create(load_any_model("expert:keva"), task.scene, b.link_frames, b.grippers)
-    hand = b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
-    held = WorldState(dict(task.initial.poses), task.initial.joints, {b.grippers[0]: "plank1"})
+    return task, b, view, b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
 
+
+def test_a_held_body_is_lifted_highest_first_and_an_empty_hand_keeps_the_samplers_order(keva_hand):
+    # the drive after a lift must clear the furniture it approaches (a Dinner glass lifted 5 cm
+    # off the side table hit the dining table's edge at every base pose the drive sampled)
+    from lamp_pddl.scene import WorldState
+    from lamp_pddl.solve.refine import Refiner
+
+    task, b, view, hand = keva_hand
+    held = WorldState(dict(task.initial.poses), task.initial.joints, {b.grippers[0]: "plank1"})
     n = Refiner(b, view).cfg.candidates
 
-    def moves(state):
-        refiner = Refiner(b, view)  # the same seed: the same random draws
-        return [np.array(t.position) - np.array(hand.position) for t in refiner._leave_targets(state)]
-
     def lifts(state):
-        return [float(d[2]) for d in moves(state)[:n]]
+        refiner = Refiner(b, view)  # the same seed: the same random draws
+        return [t.position[2] - hand.position[2] for t in refiner._leave_targets(state)][:n]
 
     free, carried = lifts(task.initial), lifts(held)
     assert len(free) == n and min(free) >= 0.03 - 1e-9 and max(free) <= 0.15 + 1e-9
@@ -133,20 +138,12 @@ def test_a_held_body_is_lifted_highest_first_and_an_empty_hand_keeps_the_sampler
     assert carried == sorted(free, reverse=True)  # holding: the same lifts, highest first
 
 
-def test_after_the_lifts_the_hand_may_leave_any_way():
+def test_after_the_lifts_the_hand_may_leave_any_way(keva_hand):
     # from a carrying pose close to the body the arm reaches no higher (the Dinner bowl), and a
     # whole-body reach, the only other way out, moved the base off the table the placement needed
-    from lamp_pddl.domains import get_domain
-    from lamp_pddl.expert import load_any_model
-    from lamp_pddl.registry import create_backend
-    from lamp_pddl.solve.abstraction import TaskView
     from lamp_pddl.solve.refine import Refiner
 
-    task = get_domain("keva").test_task("pi_tower_9")
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(load_any_model("expert:keva"), task.scene, b.link_frames, b.grippers)
-    hand = b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
+    task, b, view, hand = keva_hand
     refiner = Refiner(b, view)
     n = refiner.cfg.candidates
     ways = np.array([t.position for t in refiner._leave_targets(task.initial)][n:]) - np.array(hand.position)
