@@ -3,12 +3,15 @@
 For each domain it learns a model from ``DATA/<domain><n>`` (like bench_learn/bench_solve; the
 dataset must exist), builds the planning problem of each named test task exactly as the solver
 does (:func:`lamp_pddl.solve.solver.task_problem`) and times every registered generator
-(``oneshot`` = Fast Downward lama-first with forbid-iterative, ``kstar``, ``symk``): the median of
+(``oneshot`` = Fast Downward with forbid-iterative, ``kstar``, ``symk``): the median of
 ``--reps`` runs, the number of plans found and their lengths (first..last). Task planning only;
-``bench_solve.py --topk`` gives the end-to-end comparison with refinement.
+``bench_solve.py --topk`` gives the end-to-end comparison with refinement. ``--fd-searches``
+names the Fast Downward searches the ``oneshot`` rows run (one row each, e.g.
+``lama-first,lama-first-typed``; :data:`lamp_pddl.solve.planners.FAST_DOWNWARD_SEARCHES`).
 
 Run: ``python benchmarks/bench_topk.py [--domains packing] [--tasks pack2_layout0,pack4_layout0]
-[--planners oneshot,kstar,symk] [--ks 1,5,20] [--reps 3] [--data DIR]``
+[--planners oneshot,kstar,symk] [--fd-searches lama-first,lama-first-typed] [--ks 1,5,20] [--reps 3]
+[--data DIR]``
 """
 import argparse
 import statistics
@@ -31,13 +34,14 @@ def main() -> None:
     ap.add_argument("--domains", default="packing")
     ap.add_argument("--tasks", default="", help="comma-separated test task names (default: two per domain)")
     ap.add_argument("--planners", default="oneshot,kstar,symk")
+    ap.add_argument("--fd-searches", default="lama-first-typed", help="Fast Downward searches of the oneshot rows")
     ap.add_argument("--ks", default="1,5,20")
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=120.0)
     ap.add_argument("--n", type=int, default=200)
     ap.add_argument("--data", default=str(Path(tempfile.gettempdir()) / "lamp_bench"))
     args = ap.parse_args()
-    print(f"{'domain':<8} {'task':<18} {'planner':<8} {'k':>3} {'median s':>9} {'min s':>6} {'max s':>6} "
+    print(f"{'domain':<8} {'task':<18} {'planner':<25} {'k':>3} {'median s':>9} {'min s':>6} {'max s':>6} "
           f"{'plans':>5} {'lengths':>9}")
     for name in [d for d in args.domains.split(",") if d]:
         model, _ = learn(Path(args.data) / f"{name}{args.n}", quiet=True)
@@ -47,8 +51,11 @@ def main() -> None:
             backend = create_backend()
             backend.load(task.scene)
             _, domain, problem, _ = task_problem(model, task, backend)
-            for pname in args.planners.split(","):
-                planner = PLANNERS.get(pname)()
+            generators = [(f"oneshot/{search}", PLANNERS.get(pname)(search=search))
+                          for pname in args.planners.split(",") if pname == "oneshot"
+                          for search in args.fd_searches.split(",")]
+            generators += [(pname, PLANNERS.get(pname)()) for pname in args.planners.split(",") if pname != "oneshot"]
+            for pname, planner in generators:
                 for k in (int(x) for x in args.ks.split(",")):
                     secs, plans = [], []
                     for _ in range(args.reps):
@@ -59,7 +66,7 @@ def main() -> None:
                             plans = []
                         secs.append(time.monotonic() - t0)
                     lengths = f"{len(plans[0])}..{len(plans[-1])}" if plans else "-"
-                    print(f"{name:<8} {tname:<18} {pname:<8} {k:>3} {statistics.median(secs):>9.2f} "
+                    print(f"{name:<8} {tname:<18} {pname:<25} {k:>3} {statistics.median(secs):>9.2f} "
                           f"{min(secs):>6.2f} {max(secs):>6.2f} {len(plans):>5} {lengths:>9}", flush=True)
 
 

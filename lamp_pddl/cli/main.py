@@ -107,6 +107,9 @@ def _cmd_problem(args: argparse.Namespace) -> int:
             print(f"{name:<28} {len(task.scene.movable):>3} objects  {task.goal.kind if task.goal else '-':<9} "
                   f"{task.description}")
         return 0
+    if args.name is None:
+        raise InputError("NAME", "missing",
+                         f"give a task name or 'all' (the names: `lamp-pddl problem {args.domain} --list`)")
     names = sorted(builders) if args.name == "all" else [args.name]
     unknown = [n for n in names if n not in builders]
     if unknown:

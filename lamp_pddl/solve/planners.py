@@ -146,30 +146,58 @@ def _private_sas_fast_downward():
     return PrivateSasFastDownward
 
 
+_LAMA_HEURISTICS = ("let(hlm,eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()),"
+                    "pref=false),cost_type=one),let(hff,eval_modify_costs(ff(),cost_type=one),{}))")
+FAST_DOWNWARD_SEARCHES = {
+    "lama-first": None,  # the driver's alias (up-fast-downward's default)
+    "lama-first-typed": _LAMA_HEURISTICS.format(
+        "lazy(alt([single(hff),single(hff,pref_only=true),single(hlm),single(hlm,pref_only=true),"
+        "type_based([hff,g()])],boost=1000),preferred=[hff,hlm],cost_type=one,reopen_closed=false)"),
+}
+"""Fast Downward searches :class:`OneshotPlanner` runs, by name.
+
+``lama-first-typed`` is LAMA's first iteration (lazy greedy search on FF and landmarks with
+preferred operators) with one more open list that alternates with LAMA's: type-based
+exploration (Xie, Mueller and Holte, AAAI 2014) over buckets of (FF value, depth), which expands
+states from every bucket in turn and so leaves a plateau that greedy search sits on. Learned
+models have long plans over many small actions; on the learned Cafe model for 16 cans the FF
+value stays at 71 of 72 for 120 s in plain greedy search, and ``lama-first`` took 64 s for the
+model without resets and more than 120 s with them, against 14 s and 17 s for
+``lama-first-typed``. Where ``lama-first`` is quick both expand the same states (see
+``benchmarks/bench_topk.py --fd-searches``)."""
+
+
 class OneshotPlanner:
     """Any unified-planning oneshot engine; further plans by forbidding the ones found.
 
     ``forbid="supersequences"`` (default) forbids every plan holding a found plan's reduced steps
     in their order (:func:`~lamp_pddl.solve.forbid.forbid_supersequences`), so each new plan
     differs in a step the goal needs or in their order; ``"plans"`` forbids the found plans
-    exactly (the next is often the last one plus a useless loop)."""
+    exactly (the next is often the last one plus a useless loop). ``search`` names the Fast
+    Downward search (:data:`FAST_DOWNWARD_SEARCHES`); other engines ignore it."""
 
     name = "oneshot"
 
-    def __init__(self, engine: str = "fast-downward", forbid: str = "supersequences"):
+    def __init__(self, engine: str = "fast-downward", forbid: str = "supersequences",
+                 search: str = "lama-first-typed"):
         if forbid not in ("supersequences", "plans"):
             raise ValueError(f"forbid must be 'supersequences' or 'plans', not {forbid!r}")
+        if search not in FAST_DOWNWARD_SEARCHES:
+            raise ValueError(f"search must be one of {', '.join(sorted(FAST_DOWNWARD_SEARCHES))}, not {search!r}")
         self.engine = engine
         self.forbid = forbid
+        self.search = search
 
     def _solve(self, up_problem, timeout: float):
         from unified_planning.engines import PlanGenerationResultStatus as S
         from unified_planning.shortcuts import OneshotPlanner as UPOneshot
 
         if self.engine == "fast-downward":
+            search = FAST_DOWNWARD_SEARCHES[self.search]
             engine = _private_sas_fast_downward()(
                 fast_downward_search_time_limit=f"{max(1, int(timeout))}s",
-                fast_downward_translate_options=["--invariant-generation-max-candidates", "0"])
+                fast_downward_translate_options=["--invariant-generation-max-candidates", "0"],
+                **({"fast_downward_search_config": search} if search else {}))
         else:
             engine = UPOneshot(name=self.engine)
         with engine as planner:

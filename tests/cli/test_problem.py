@@ -19,6 +19,12 @@ def test_list_and_write(tmp_path, capsys):
     assert main(["problem", "packing", "nope", "-o", str(tmp_path / "x.yaml")]) == 2
 
 
+def test_missing_name_says_how_to_list(capsys):
+    assert main(["problem", "packing"]) == 2
+    err = capsys.readouterr().err
+    assert "NAME" in err and "lamp-pddl problem packing --list" in err and "None" not in err
+
+
 @pytest.mark.parametrize("domain", SHIPPED)
 def test_shipped_problems_match_their_generators(domain, tmp_path):
     """problems/<domain>/ is regenerated with `lamp-pddl problem DOMAIN all -o problems/DOMAIN`."""

@@ -9,7 +9,15 @@ import time
 import pytest
 
 from lamp_pddl.pddl.structs import Domain, LiftedOperator, Object, Predicate, Problem, Type, Variable
-from lamp_pddl.solve.planners import PLANNERS, KStarPlanner, OneshotPlanner, PlannerTimeout, SymKPlanner, run_killable
+from lamp_pddl.solve.planners import (
+    FAST_DOWNWARD_SEARCHES,
+    PLANNERS,
+    KStarPlanner,
+    OneshotPlanner,
+    PlannerTimeout,
+    SymKPlanner,
+    run_killable,
+)
 
 ROOM, BALL = Type("room"), Type("ball")
 AT = Predicate("in-room", (BALL, ROOM))
@@ -210,3 +218,34 @@ def test_fast_downward_keeps_its_translator_output_next_to_its_plan_file(tmp_pat
     for cmd in fd:
         sas, plan = cmd[cmd.index("--sas-file") + 1], cmd[cmd.index("--plan-file") + 1]
         assert os.path.dirname(sas) == os.path.dirname(plan) and not sas.startswith(str(tmp_path))
+
+
+@pytest.mark.parametrize("search", sorted(FAST_DOWNWARD_SEARCHES))
+def test_each_fast_downward_search_runs_as_named_and_finds_a_valid_plan(search, monkeypatch):
+    import subprocess
+
+    calls = []
+    real = subprocess.Popen
+
+    def spy(cmd, *args, **kwargs):
+        calls.append(list(map(str, cmd)))
+        return real(cmd, *args, **kwargs)
+
+    monkeypatch.setattr(subprocess, "Popen", spy)
+    domain, problem = _puzzle(n=3, moves=60)
+    plan = next(iter(OneshotPlanner(search=search).plans(domain, problem, 1, 60)))
+    state = problem.init
+    for step in plan:
+        assert step.applicable(state)
+        state = step.apply(state)
+    assert problem.goal <= state
+    cmd = next(c for c in calls if any(a.endswith("fast-downward.py") for a in c))
+    if FAST_DOWNWARD_SEARCHES[search] is None:
+        assert cmd[cmd.index("--alias") + 1] == search and "--search" not in cmd
+    else:
+        assert "--alias" not in cmd and "type_based([hff,g()])" in cmd[cmd.index("--search") + 1]
+
+
+def test_an_unknown_fast_downward_search_is_refused_with_the_names():
+    with pytest.raises(ValueError, match="lama-first-typed"):
+        OneshotPlanner(search="lama")
