@@ -240,26 +240,36 @@ class Solver:
 
     def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
         """Refine ``plan`` from ``start``; where the refined world leaves the model's prediction,
-        replan from the abstraction of what is really there (up to ``max_replans`` times)."""
+        replan from the abstraction of what is really there (up to ``max_replans`` times).
+
+        That includes the end: a refined plan whose last state's abstraction misses a goal atom
+        is not done. Each step's own effects are checked as it is refined, but what a step does
+        besides them is not; without the learned resets a placement leaves its can "on the
+        counter" in the model after it went to a table, and the plan never puts it back."""
         self.progress.phase = "refining"
         segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
         if segments is not None:
-            return prefix_plan + list(plan), prefix_segments + segments
-        div = ctx.refiner.divergence
+            end = segments[-1].states[-1] if segments else start
+            _, now = self._abstraction(ctx, end)
+            if ctx.problem.goal <= now.init:
+                return prefix_plan + list(plan), prefix_segments + segments
+            ctx.refiner.stats.fail("goal false in the refined final state")
+            div = (sum(len(x.states) for x in segments), segments, end)
+        else:
+            div = ctx.refiner.divergence
         if div is None or depth >= self.config.max_replans or time.monotonic() > ctx.deadline:
             return None
         _, done_segments, state = div
-        if ctx.refiner.blocked is not None:
+        if segments is None and ctx.refiner.blocked is not None:
             ctx.blocked.append(ctx.refiner.blocked)
-        if ctx.refiner.observed is not None:
+        if segments is None and ctx.refiner.observed is not None:
             step, items = ctx.refiner.observed
             new = resets_for(ctx.domain, step.name, items) - result.repairs.get(step.name, frozenset())
             if new:
                 result.repairs[step.name] = result.repairs.get(step.name, frozenset()) | new
                 ctx.domain = with_resets(ctx.domain, {step.name: new})
         done_plan = prefix_plan + list(plan[:len(done_segments)])
-        links = ctx.backend.forward_kinematics(np.array(state.joints))
-        _, now = ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
+        _, now = self._abstraction(ctx, state)
         result.replans += 1
         self.progress.phase = "replanning"
         try:
@@ -287,6 +297,12 @@ class Solver:
                     return None
         except PlannerTimeout:
             return None
+
+    @staticmethod
+    def _abstraction(ctx: "_Context", state):
+        """``(domain, problem)`` whose initial state is the learned abstraction of ``state``."""
+        links = ctx.backend.forward_kinematics(np.array(state.joints))
+        return ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
 
     def _replans(self, ctx: "_Context", domain, problem, result: SolveResult):
         """The replans from ``problem``'s state, or None after leaving the learner's resets out.

@@ -170,3 +170,48 @@ def test_a_replan_the_learned_resets_keep_from_coming_in_time_goes_on_without_th
     assert ctx2.domain.operator_named("drive").resets == learned.operator_named("drive").resets
     with pytest.raises(PlannerTimeout):  # and with nothing left to leave out, a timeout is one
         list(solver._replans(ctx2, ctx2.domain, problem, result2))
+
+
+def test_a_refined_plan_whose_end_misses_the_goal_is_replanned_from_there(model_dir):
+    # a stand-in refiner that "refines" every plan without moving anything: the can stays out
+    # of the box, so the end's abstraction misses the goal and the solver replans from it
+    import dataclasses
+
+    from hand_models import packing_scene
+    from lamp_pddl.solve.motions import Segment
+    from lamp_pddl.solve.refine import RefineStats
+    from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver, _Context
+
+    backend, view, task, domain, problem, _ = packing_scene(load_model(model_dir), 1)
+    links = backend.forward_kinematics(np.array(task.initial.joints))
+
+    class StaysPut:
+        divergence = blocked = observed = None
+
+        def __init__(self):
+            self.stats = RefineStats()
+
+        def refine(self, plan, start, deadline=None, stall=None):
+            return [Segment([start], [links]) for _ in plan]
+
+    asked = []
+
+    class EmptyPlans:
+        name = "empty"
+
+        def plans(self, d, p, k, timeout):
+            asked.append(p.init)
+            yield []
+
+    solver = Solver(None, EmptyPlans(), config=SolveConfig(max_replans=1))
+    refiner = StaysPut()
+    ctx = _Context(view, domain, problem, refiner, time.monotonic() + 60, backend)
+    result = SolveResult("unsolvable", 1)
+    assert not problem.goal <= problem.init
+    assert solver._refine(ctx, [], task.initial, [], [], 0, result) is None
+    assert result.replans == 1 and asked == [problem.init]  # replanned once, from where it ended
+    assert refiner.stats.failures == {"goal false in the refined final state": 2}
+    # an end that does meet the goal is the solution
+    met = dataclasses.replace(problem, goal=frozenset(sorted(problem.init, key=lambda a: a.pddl())[:2]))
+    done = solver._refine(dataclasses.replace(ctx, problem=met), [], task.initial, [], [], 0, result)
+    assert done == ([], []) and result.replans == 1
