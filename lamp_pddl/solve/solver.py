@@ -36,7 +36,8 @@ from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.relaxation import relax, relaxation_order
-from lamp_pddl.solve.repair import describe, resets_for, with_resets, without_learned_resets
+from lamp_pddl.solve.repair import resets_for, with_resets, without_learned_resets
+from lamp_pddl.solve.results import SolveResult
 from lamp_pddl.task import physical_objects
 
 
@@ -59,47 +60,6 @@ class SolveConfig:
     """Least fraction of the remaining time a plan's refinement may go without reaching a new
     step before the next plan is tried (its stall limit; a plan that keeps advancing goes on)."""
     refine: RefineConfig = field(default_factory=RefineConfig)
-
-
-@dataclass
-class SolveResult:
-    status: str
-    n_objects: int
-    plan: list = field(default_factory=list)
-    plans_tried: int = 0
-    replans: int = 0
-    samples: int = 0
-    relaxed: tuple[str, ...] = ()
-    times: dict[str, float] = field(default_factory=dict)
-    trajectory: Trajectory | None = None
-    problem: Any = None
-    domain: Any = None
-    validation: dict[str, Any] | None = None
-    detail: str = ""
-    dropped_goals: tuple[str, ...] = ()
-    """Goal relations no learned action can add (and not true initially): left to the geometric check."""
-    unrealizable: tuple[str, ...] = ()
-    """Operators no robot motion can carry out, left out of planning (:mod:`lamp_pddl.solve.realizable`)."""
-    repairs: dict[str, frozenset] = field(default_factory=dict)
-    """Operator name -> the resets refinement showed it has (:mod:`lamp_pddl.solve.repair`)."""
-    learned_resets_dropped: bool = False
-    """The learner's resets were left out of planning: no plan with them came within a share of the time."""
-
-    @property
-    def n_repairs(self) -> int:
-        return sum(map(len, self.repairs.values()))
-
-    def to_json(self) -> dict[str, Any]:
-        return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
-                "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
-                "plans_tried": self.plans_tried, "replans": self.replans, "samples": self.samples,
-                "relaxed_predicates": list(self.relaxed),
-                "dropped_goals": list(self.dropped_goals),
-                "unrealizable_actions": list(self.unrealizable),
-                "repairs": sorted(describe(op, r) for op, rs in self.repairs.items() for r in rs),
-                "learned_resets_dropped": self.learned_resets_dropped,
-                "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,
-                "detail": self.detail}
 
 
 def task_problem(model, task, backend, seed: int = 0):
