@@ -19,7 +19,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     progress = SolveProgress()
     with progress_bar(progress, args.timeout, not args.quiet and sys.stderr.isatty()):
         r = solve_task(model, task, args.output, args.topk, args.planner, args.k, args.timeout, args.seed,
-                       args.backend, progress)
+                       args.backend, progress, fd_search=args.fd_search)
     data = r.to_json()
     if args.json:
         print(json.dumps(data, indent=2))
@@ -74,6 +74,8 @@ def _cmd_quickstart(args: argparse.Namespace) -> int:
 
 
 def add_commands(sub) -> None:
+    from lamp_pddl.solve.planners import FAST_DOWNWARD_SEARCHES
+
     p = sub.add_parser("solve", help="solve a task with a learned (or hand-written) model; write plan and trajectory")
     p.add_argument("model", help="model directory (from `lamp-pddl learn`), a hand-written expert model directory "
                                   "(domain.pddl + expert.yaml), or expert:DOMAIN for a built-in one")
@@ -81,6 +83,9 @@ def add_commands(sub) -> None:
     p.add_argument("-o", "--output", required=True, help="output directory")
     p.add_argument("--planner", default="fast-downward", help="unified-planning oneshot engine (default fast-downward)")
     p.add_argument("--topk", default="oneshot", help="plan generator: oneshot (forbid-iterative), kstar or symk (or a registered one)")
+    p.add_argument("--fd-search", default="lama-first-typed", choices=sorted(FAST_DOWNWARD_SEARCHES),
+                   help="Fast Downward's search for --topk oneshot (default lama-first-typed: LAMA's first "
+                        "iteration with type-based exploration)")
     p.add_argument("--k", type=int, default=20, help="plans to try")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds for the whole solve")
     p.add_argument("--seed", type=int, default=0)

@@ -20,25 +20,30 @@ from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver
 
 
-def make_planner(topk: str = "oneshot", engine: str = "fast-downward"):
+def make_planner(topk: str = "oneshot", engine: str = "fast-downward", fd_search: str = "lama-first-typed"):
+    """The plan generator ``topk``; ``oneshot`` runs ``engine`` (with ``fd_search`` when that
+    is Fast Downward, :data:`~lamp_pddl.solve.planners.FAST_DOWNWARD_SEARCHES`)."""
     cls = PLANNERS.get(topk)
-    return cls(engine) if topk == "oneshot" else cls()
+    return cls(engine, search=fd_search) if topk == "oneshot" else cls()
 
 
 def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str = "fast-downward", k: int = 20,
                timeout: float = 120.0, seed: int = 0, backend: str = "pinocchio",
-               progress: SolveProgress | None = None) -> SolveResult:
+               progress: SolveProgress | None = None, fd_search: str = "lama-first-typed") -> SolveResult:
     from lamp_pddl.pddl.up_bridge import write_problem_pddl
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    result = Solver(model, make_planner(topk, engine), backend, SolveConfig(k=k, timeout=timeout, seed=seed),
+    result = Solver(model, make_planner(topk, engine, fd_search), backend, SolveConfig(k=k, timeout=timeout, seed=seed),
                     progress).solve(task)
     write_problem_pddl(result.domain, result.problem, out / "problem.pddl")
     write_atomic(out / "plan.txt", "".join(op.pddl() + "\n" for op in result.plan))
     if result.trajectory is not None and result.status == "solved":
         write_atomic(out / "trajectory.npz", result.trajectory.to_npz_bytes())
-    data = dict(result.to_json(), task=task.name, planner={"topk": topk, "engine": engine, "k": k}, seed=seed,
+    planner = {"topk": topk, "engine": engine, "k": k}
+    if topk == "oneshot" and engine == "fast-downward":
+        planner["fd_search"] = fd_search
+    data = dict(result.to_json(), task=task.name, planner=planner, seed=seed,
                 code=code_digest())
     write_atomic(out / "result.json", json.dumps(data, indent=2, sort_keys=True) + "\n")
     return result

@@ -56,6 +56,7 @@ def test_two_cans_solved_and_the_written_trajectory_passes_the_validator(model_d
     assert 0 < times["validation"] < times["total"]
     assert times["total"] >= times["abstraction"] + times["task_planning"] + times["refinement"] + times["validation"]
     assert result["code"] == code_digest()
+    assert result["planner"] == {"topk": "oneshot", "engine": "fast-downward", "k": 20, "fd_search": "lama-first-typed"}
     assert (out / "problem.pddl").read_text().startswith("(define (problem")
     # an independent check of the files, through the CLI
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
@@ -215,3 +216,13 @@ def test_a_refined_plan_whose_end_misses_the_goal_is_replanned_from_there(model_
     met = dataclasses.replace(problem, goal=frozenset(sorted(problem.init, key=lambda a: a.pddl())[:2]))
     done = solver._refine(dataclasses.replace(ctx, problem=met), [], task.initial, [], [], 0, result)
     assert done == ([], []) and result.replans == 1
+
+
+def test_the_fast_downward_search_is_chosen_by_name_and_an_unknown_one_is_refused(capsys):
+    from lamp_pddl.solve.run import make_planner
+
+    assert make_planner("oneshot", "fast-downward", "lama-first").search == "lama-first"
+    assert make_planner().search == "lama-first-typed"
+    with pytest.raises(SystemExit):
+        main(["solve", "m", "t.yaml", "-o", "o", "--fd-search", "astar"])
+    assert "lama-first-typed" in capsys.readouterr().err
