@@ -163,7 +163,7 @@ states from every bucket in turn and so leaves a plateau that greedy search sits
 models have long plans over many small actions; on the learned Cafe model for 16 cans the FF
 value stays at 71 of 72 for 120 s in plain greedy search, and ``lama-first`` took 64 s for the
 model without resets and more than 120 s with them, against 14 s and 17 s for
-``lama-first-typed``. Where ``lama-first`` is quick both expand the same states (see
+``lama-first-typed``. Where ``lama-first`` is quick both expand about as many states (see
 ``benchmarks/bench_topk.py --fd-searches``)."""
 
 
