@@ -198,9 +198,9 @@ def test_planning_writes_nothing_into_the_working_directory(planner, tmp_path, m
     assert list(tmp_path.iterdir()) == []
 
 
-def test_fast_downward_keeps_its_translator_output_next_to_its_plan_file(tmp_path, monkeypatch):
-    # the driver writes output.sas into the cwd (deleting it afterwards): two solves in one
-    # directory raced on it and one read the other's task (a plan of actions it does not have)
+@pytest.fixture
+def fast_downward_commands(monkeypatch):
+    """Every command line the test starts (``subprocess.Popen`` still runs them), as strings."""
     import subprocess
 
     calls = []
@@ -211,6 +211,14 @@ def test_fast_downward_keeps_its_translator_output_next_to_its_plan_file(tmp_pat
         return real(cmd, *args, **kwargs)
 
     monkeypatch.setattr(subprocess, "Popen", spy)
+    return calls
+
+
+def test_fast_downward_keeps_its_translator_output_next_to_its_plan_file(tmp_path, monkeypatch,
+                                                                         fast_downward_commands):
+    # the driver writes output.sas into the cwd (deleting it afterwards): two solves in one
+    # directory raced on it and one read the other's task (a plan of actions it does not have)
+    calls = fast_downward_commands
     monkeypatch.chdir(tmp_path)
     assert list(OneshotPlanner().plans(DOMAIN, PROBLEM, 1, 60))
     fd = [c for c in calls if any(a.endswith("fast-downward.py") for a in c)]
@@ -221,17 +229,8 @@ def test_fast_downward_keeps_its_translator_output_next_to_its_plan_file(tmp_pat
 
 
 @pytest.mark.parametrize("search", sorted(FAST_DOWNWARD_SEARCHES))
-def test_each_fast_downward_search_runs_as_named_and_finds_a_valid_plan(search, monkeypatch):
-    import subprocess
-
-    calls = []
-    real = subprocess.Popen
-
-    def spy(cmd, *args, **kwargs):
-        calls.append(list(map(str, cmd)))
-        return real(cmd, *args, **kwargs)
-
-    monkeypatch.setattr(subprocess, "Popen", spy)
+def test_each_fast_downward_search_runs_as_named_and_finds_a_valid_plan(search, fast_downward_commands):
+    calls = fast_downward_commands
     domain, problem = _puzzle(n=3, moves=60)
     plan = next(iter(OneshotPlanner(search=search).plans(domain, problem, 1, 60)))
     state = problem.init
