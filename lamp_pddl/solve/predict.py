@@ -17,23 +17,24 @@ from typing import Iterator
 
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
+from lamp_pddl.support import check_support
 
 
 class EffectPredictor:
     def _predicted(self, step, state: WorldState, pose: Pose, kind: str, keep: set = frozenset(),
-                   base_free: bool = False, then=()) -> bool:
+                   base_free: bool = False, then=None) -> bool:
         """Would the step's effects on the moved bodies hold with the gripper (or base) at ``pose``?
         (:meth:`_predicted_many` of one pose.)"""
         return self._predicted_many(step, state, [pose], kind, keep, base_free, then)[0]
 
     def _predicted_many(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
-                        base_free: bool = False, then=()) -> list[bool]:
+                        base_free: bool = False, then=None) -> list[bool]:
         """Per target: would the step's effects on the moved bodies hold with the gripper (or
         base) there? (:meth:`_predicted_grades` > 0.)"""
         return [g > 0 for g in self._predicted_grades(step, state, targets, kind, keep, base_free, then)]
 
     def _predicted_grades(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
-                          base_free: bool = False, then=(), prefer: set = frozenset()) -> list[int]:
+                          base_free: bool = False, then=None, prefer: set = frozenset()) -> list[int]:
         """Per target: 0 if the step's effects on the moved bodies would not hold with the
         gripper (or base) there, 1 if they would, 2 if ``prefer`` would hold as well (from the
         same classifier pass).
@@ -42,9 +43,13 @@ class EffectPredictor:
         regions; sampling one region and checking the others on the predicted poses (no IK, no
         motion) keeps only candidates in that intersection. ``base_free``: the base may still
         move (whole-body reach), so relations of the base are not predicted. ``then``: the add
-        effects of a release right after this step, checked with the hand emptied (the release
-        moves nothing, so where the placement leaves the hand is where its effects must hold:
-        the open hand "at the table" as well as "at the can").
+        effects of a release right after this step (None: no release follows), checked with the
+        hand emptied (the release moves nothing, so where the placement leaves the hand is where
+        its effects must hold: the open hand "at the table" as well as "at the can"); the held
+        body must also rest there (:func:`~lamp_pddl.support.check_support`, the criterion
+        every backend's release applies). A learned region's mixture reaches past a surface's
+        edge: a Cafe can placed "on the counter" beyond it was accepted by the classifier, and
+        its release failed, then the placement was resampled, for a quarter of the solve.
         """
         base_links = dict(self._links(state))
         held = state.held.get(self.gripper)
@@ -59,16 +64,24 @@ class EffectPredictor:
         need, extra = add | checked(keep), checked(prefer)
         predicted = self.view.abstract_many(worlds)
         out = [need <= atoms and not (dele & atoms) for atoms in predicted]
-        after = checked(then) if then and held else set()
-        if after:
+        if then is not None and held:
+            after = checked(then)
             ask = [k for k, ok in enumerate(out) if ok]
             emptied = [(WorldState(worlds[k][0].poses, state.joints, {**state.held, self.gripper: None}),
                         worlds[k][1]) for k in ask]
-            for k, atoms in zip(ask, self.view.abstract_many(emptied)):
-                out[k] = after <= atoms
+            released = self.view.abstract_many(emptied) if after else [after] * len(ask)
+            for k, atoms in zip(ask, released):
+                out[k] = after <= atoms and self._rests(held, worlds[k][0])
             self._then[0] += len(ask)
             self._then[1] += sum(out[k] for k in ask)
         return [(2 if extra and extra <= atoms else 1) if ok else 0 for ok, atoms in zip(out, predicted)]
+
+    def _rests(self, held: str, world: WorldState) -> bool:
+        """Would ``held``, let go where ``world`` has it, rest on the other bodies there?"""
+        scene = self.view.scene
+        others = [(f.spec, f.pose) for f in scene.fixed]
+        others += [(scene.body(n), p) for n, p in world.poses.items() if n != held and n not in world.held.values()]
+        return check_support(scene.body(held), world.poses[held], others).supported
 
     def _predicted_worlds(self, state: WorldState, targets: list[Pose], kind: str,
                           base_links: dict[str, Pose] | None = None) -> list[tuple[WorldState, dict[str, Pose]]]:
@@ -91,14 +104,14 @@ class EffectPredictor:
         return worlds
 
     def _predicted_iter(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
-                        base_free: bool = False, then=()) -> Iterator[Pose]:
+                        base_free: bool = False, then=None) -> Iterator[Pose]:
         """The ``targets`` whose predicted effects hold, lazily, checked in batches (one
         classifier pass per batch; the first batch is small, as its first target often does)."""
         for pose, _ in self._graded_iter(step, state, targets, kind, keep, base_free, then):
             yield pose
 
     def _graded_iter(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set = frozenset(),
-                     base_free: bool = False, then=(), prefer: set = frozenset()) -> Iterator[tuple[Pose, int]]:
+                     base_free: bool = False, then=None, prefer: set = frozenset()) -> Iterator[tuple[Pose, int]]:
         """``(target, grade)`` of the targets whose predicted effects hold, as
         :meth:`_predicted_iter`; grade 2 when ``prefer`` would hold too (:meth:`_predicted_grades`)."""
         start, size = 0, 8

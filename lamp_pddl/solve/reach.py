@@ -36,12 +36,12 @@ from lamp_pddl.solve.motions import Segment
 
 
 class MobileReach:
-    def _ordered(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set, then=(),
+    def _ordered(self, step, state: WorldState, targets: list[Pose], kind: str, keep: set, then=None,
                  after=None, prefer: set = frozenset()) -> Iterator[Pose]:
         """``targets`` whose predicted effects hold, reaching drive poses first (see module doc);
         for an arm move, those that would also keep ``prefer`` first."""
         if kind != "drive" or after is None or not self._base_joints():
-            then = then if kind == "move" else ()
+            then = then if kind == "move" else None
             if not prefer:
                 yield from self._predicted_iter(step, state, targets, kind, keep, then=then)
                 return
@@ -166,7 +166,7 @@ class MobileReach:
         return False
 
     def _reach_with_base(self, step, state: WorldState, targets: list[Pose], keep: set,
-                         then: set = frozenset(), limit: int | None = None) -> Segment | None:
+                         then: set | None = None, limit: int | None = None) -> Segment | None:
         """An arm move the arm cannot reach from where the base stands: whole-body IK chooses a
         base pose, the base drives there (the arm as it is, as in the demos), then the arm moves.
 

@@ -112,6 +112,8 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         self.blocked = None
         """The plan step that cannot follow its predecessor (:mod:`lamp_pddl.solve.blocked`):
         every try of the predecessor had samples with its own effects, none with this step's."""
+        self._samples_nothing = False
+        """Whether the try just made had nothing to sample (a release)."""
         self._then = [0, 0]
         """Candidates of the current try with their own predicted effects, and with the
         following release's too (see :meth:`_predicted_many`)."""
@@ -164,11 +166,14 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
             self.stats.samples += 1
             self.at = (i, n)
             self._then = [0, 0]
+            self._samples_nothing = False
             seg = self._attempt(plan[i], states[i], later[i],
-                                self._release_adds(plan[i + 1], states[i]) if i + 1 < n else set(),
+                                self._release_adds(plan[i + 1], states[i]) if i + 1 < n else None,
                                 self._look_ahead(plan, i, states[i]))
             if seg is None:
                 blocked[i] += self._then[0] > 0 and self._then[1] == 0
+                if self._samples_nothing:  # a failed release fails alike on every try: back up now
+                    tries[i] = self.cfg.samples_per_step
                 continue
             if i + 1 < n and not self.rest_applicable(plan[i + 1:], seg.states[-1]):
                 # the world moved on differently from the model (driving to one can leaves the
@@ -235,7 +240,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         return (self._named(step.add_effects) | set(keep)) <= atoms and not (self._named(step.delete_effects) & atoms)
 
     # ------------------------------------------------------------------ one try
-    def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set = frozenset(),
+    def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set | None = None,
                  after=None) -> Segment | None:
         """One try at ``step``; ``then``: what a release right after it must add (see
         :meth:`_predicted_many`); ``after``: the later step a drive looks ahead to
@@ -267,6 +272,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
                 if seg is None:
                     return None
             elif kind == "release":
+                self._samples_nothing = True
                 self.backend.release(self.gripper)
                 seg = self._snapshot()
             else:

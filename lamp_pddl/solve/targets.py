@@ -318,11 +318,12 @@ class TargetSampler:
         order = sorted(range(len(rels)), key=lambda i: (-scores[i][0], -scores[i][1], i))
         return [rels[i] for i in order]
 
-    def _release_adds(self, step, state: WorldState) -> set:
-        """The named add effects of ``step`` if it releases what the gripper holds in ``state``."""
+    def _release_adds(self, step, state: WorldState) -> set | None:
+        """The named add effects of ``step`` if it releases what the gripper holds in ``state``
+        (None if it does not)."""
         held = state.held.get(self.gripper)
         if held is None:
-            return set()
+            return None
         body = self._body
         for atom in step.delete_effects:  # a learned release: "holding" goes
             if atom.predicate.name.startswith("holding_") and [body[o.name] for o in atom.objects] == [self.gripper,
@@ -334,7 +335,7 @@ class TargetSampler:
                 region = self._region_atom(atom.predicate.name, *args)
                 if region is not None and region.channel == 0:
                     return self._named(step.add_effects)
-        return set()
+        return None
 
     def _leave_targets(self, state: WorldState) -> list[Pose]:
         """The hand 3-15 cm up, a little aside, then 3-15 cm any way. Holding something, the

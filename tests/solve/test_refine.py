@@ -8,6 +8,7 @@ import pytest
 from lamp_pddl.domains import get_domain
 from lamp_pddl.domains.cafe.tiago import CARRY_ARM, Grasp
 from lamp_pddl.expert import load_any_model
+from lamp_pddl.geometry import Pose
 from lamp_pddl.registry import create_backend
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
@@ -104,8 +105,34 @@ def test_a_placement_followed_by_a_release_must_leave_the_hand_where_the_release
     s = task.initial
     holding = WorldState(s.poses, s.joints, {**s.held, refiner.gripper: "can1"})
     assert refiner._release_adds(plan[4], holding) == refiner._named(plan[4].add_effects)
-    assert refiner._release_adds(plan[3], holding) == set()  # the place is no release
-    assert refiner._release_adds(plan[4], s) == set()  # nothing held
+    assert refiner._release_adds(plan[3], holding) is None  # the place is no release
+    assert refiner._release_adds(plan[4], s) is None  # nothing held
+
+
+def test_a_placement_followed_by_a_release_must_leave_the_held_body_resting(setup):
+    # a region's mixture reaches past a surface's edge and above it; the classifier accepts
+    # such a placement, the release after it would fail (every backend applies check_support)
+    refiner, task, plan = setup
+    segments = refiner.refine(plan[:3], task.initial)  # approach, grasp, lift
+    assert segments is not None
+    holding = segments[-1].states[-1]
+    assert holding.held[refiner.gripper] == "can1"
+    kind, targets = refiner._plan_step(plan[3], holding)
+    assert kind == "move" and targets
+    then = refiner._release_adds(plan[4], holding)
+    plain = refiner._predicted_grades(plan[3], holding, targets, "move")
+    checked = refiner._predicted_grades(plan[3], holding, targets, "move", then=then)
+    worlds = refiner._predicted_worlds(holding, targets, "move")
+    assert any(checked)
+    for ok, world in zip(checked, worlds):
+        if ok:
+            assert refiner._rests("can1", world[0])
+    # the same placements 3 cm higher: the can would hang above the box's floor
+    best = targets[checked.index(max(checked))]
+    up = [Pose((best.position[0], best.position[1], best.position[2] + dz), best.quaternion) for dz in (0.03, 0.05)]
+    assert not any(refiner._rests("can1", w[0]) for w in refiner._predicted_worlds(holding, up, "move"))
+    assert refiner._predicted_grades(plan[3], holding, up, "move", then=then) == [0, 0]
+    assert len(plain) == len(checked) and all(p >= c for p, c in zip(plain, checked))
 
 
 def test_a_step_whose_result_breaks_the_rest_of_the_plan_is_sampled_again_before_it_is_reported():
