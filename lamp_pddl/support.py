@@ -19,6 +19,7 @@ always supported (it never falls, whatever is under it) and it supports nothing.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Iterable
 
 import numpy as np
@@ -50,29 +51,23 @@ class SupportResult:
         return self.supported
 
 
-def _cross2(u: np.ndarray, v: np.ndarray) -> float:
-    """z of the cross product of 2-D vectors (np.cross on 2-D vectors is deprecated in NumPy 2)."""
-    return float(u[0] * v[1] - u[1] * v[0])
-
-
 def _hull(pts: np.ndarray) -> np.ndarray:
-    """2-D convex hull (Andrew's monotone chain), counter-clockwise, no repeated end point."""
+    """2-D convex hull, counter-clockwise, no repeated end point.
+
+    OpenCV's (a dependency already) picks the vertices: an object's bottom layer has a
+    thousand contact points, and a refiner checks hundreds of placements per step; the
+    vertices are then taken from the float64 points and put counter-clockwise."""
+    import cv2
+
     pts = np.unique(np.round(pts, 9), axis=0)
     if len(pts) <= 2:
         return pts
-    order = np.lexsort((pts[:, 1], pts[:, 0]))
-    pts = pts[order]
-
-    def half(points):
-        out: list[np.ndarray] = []
-        for p in points:
-            while len(out) >= 2 and _cross2(out[-1] - out[-2], p - out[-2]) <= 1e-15:
-                out.pop()
-            out.append(p)
-        return out
-
-    lower, upper = half(pts), half(pts[::-1])
-    return np.array(lower[:-1] + upper[:-1])
+    idx = cv2.convexHull(pts.astype(np.float32), returnPoints=False).reshape(-1)
+    hull = pts[idx]
+    x, y = hull[:, 0], hull[:, 1]
+    if float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y)) < 0:
+        hull = hull[::-1]
+    return hull
 
 
 def _inside_margin(hull: np.ndarray, p: np.ndarray) -> float:
@@ -91,6 +86,14 @@ def _inside_margin(hull: np.ndarray, p: np.ndarray) -> float:
     return float(np.min(-np.sum((p - hull) * normals, axis=1)))
 
 
+@lru_cache(maxsize=256)
+def _surface(shape, spacing: float) -> np.ndarray:
+    """A shape's surface points, in its own frame (the same for every pose; read-only)."""
+    pts = shape.surface_points(spacing)
+    pts.setflags(write=False)
+    return pts
+
+
 def check_support(
     spec: ObjectSpec,
     pose: Pose,
@@ -100,7 +103,7 @@ def check_support(
     """Is ``spec`` at ``pose`` statically supported by the bodies in ``others``?"""
     if is_marker(spec):
         return SupportResult(True, f"{spec.name} is a marker: a reference point needs no support")
-    local = spec.shape.surface_points(min(config.spacing, 0.5 * float(np.min(spec.shape.half_extents)) + 1e-9))
+    local = _surface(spec.shape, min(config.spacing, 0.5 * float(np.min(spec.shape.half_extents)) + 1e-9))
     world = pose.transform_points(local)
     zmin = float(world[:, 2].min())
     bottom = world[world[:, 2] <= zmin + config.flat_band]
@@ -113,6 +116,9 @@ def check_support(
             continue  # a marker occupies nothing, so it holds nothing up
         if opose.position[2] - other.shape.bounding_radius > zmin + config.tolerance:
             continue  # entirely above the object's bottom
+        if np.hypot(*(np.array(opose.position[:2]) - pose.position[:2])) > \
+                other.shape.bounding_radius + spec.shape.bounding_radius:
+            continue  # entirely beside it (a refiner checks hundreds of placements among many bodies)
         qi = quat_conjugate(np.array(opose.quaternion))
         # a probe counts if it is inside the other body, or the point itself slightly penetrates it
         inside = other.shape.contains(quat_rotate(qi, probe - np.array(opose.position)), 1e-6)

@@ -261,6 +261,20 @@ def test_hull_of_square_with_interior_and_collinear_points():
     assert 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y) == pytest.approx(1.0)
 
 
+def test_hull_of_random_points_encloses_them_with_input_vertices_counter_clockwise():
+    rng = np.random.default_rng(3)
+    for n in (3, 10, 1000):
+        pts = rng.normal(size=(n, 2)) * [0.3, 0.05] + [2.2, -1.5]  # metres, as a can on the counter
+        hull = _hull(pts)
+        assert {tuple(p) for p in hull} <= {tuple(p) for p in np.round(pts, 9)}
+        x, y = hull[:, 0], hull[:, 1]
+        assert np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y) > 0
+        assert min(_inside_margin(hull, p) for p in pts) > -1e-9  # every point inside or on it
+        # and each vertex is needed: without it, that vertex falls outside the rest's hull
+        for k in range(len(hull)):
+            assert _inside_margin(_hull(np.delete(hull, k, axis=0)), hull[k]) < 0
+
+
 def test_hull_degenerate_cases():
     line = np.column_stack([np.linspace(0, 1, 7), np.zeros(7)])
     h = _hull(line)
