@@ -15,6 +15,7 @@ from lamp_pddl.backend import IKConfig, MotionConfig
 from lamp_pddl.errors import BackendError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
+from lamp_pddl.solve.armreach import arm_reach
 
 
 @dataclass
@@ -37,6 +38,9 @@ class Motions:
         q0 = np.array(b.get_state().joints)
         seed = int(self.rng.integers(0, 2**31 - 1))
         arm = tuple(b.arm_joints)
+        if not self._in_arm_reach(q0, gripper_pose):
+            self.stats.fail("beyond the arm's reach from the base")
+            return None
         try:
             q = b.inverse_kinematics(self.gripper, gripper_pose, q_seed=q0,
                                      config=IKConfig(seed=seed, restarts=self.cfg.ik_restarts, active_joints=arm))
@@ -44,6 +48,19 @@ class Motions:
             self.stats.fail(type(exc).__name__)
             return None
         return self._follow(q, arm, seed)
+
+    def _in_arm_reach(self, q: np.ndarray, gripper_pose: Pose) -> bool:
+        """False only when the arm alone surely cannot reach ``gripper_pose`` from the base at
+        ``q`` (:mod:`lamp_pddl.solve.armreach`; robots without a planar base are not asked)."""
+        if not self._base_joints():
+            return True
+        b = self.backend
+        bases = [f for f in b.link_frames if f not in b.grippers]
+        if not bases:
+            return True
+        reach = arm_reach(b, self.gripper, bases[0])
+        base = b.forward_kinematics(q, [bases[0]])[bases[0]]
+        return reach.reaches(np.asarray((base.inverse() @ gripper_pose).position, dtype=float))
 
     def _base_joints(self) -> tuple[str, ...]:
         """The planar base's (x, y, yaw) joints; empty for a fixed or free-flying robot."""

@@ -192,6 +192,9 @@ class MobileReach:
             tries = ([(kept, arm_only)] if kept is not None else []) + [(stand, arm_only)]
             tries.append((tries[0][0], None))
             for seed, active in tries:
+                if active is arm_only and not self._in_arm_reach(seed, pose):
+                    self.stats.fail("beyond the arm's reach from the base")
+                    continue  # from that base pose the arm alone cannot (the whole body may)
                 try:
                     q = b.inverse_kinematics(self.gripper, pose, q_seed=seed,
                                              config=IKConfig(seed=int(self.rng.integers(0, 2**31 - 1)),
