@@ -107,6 +107,9 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         self.observed: tuple | None = None
         """(plan step, lifted lost atoms) of the drive that diverged, when it lost relations
         later steps needed (see :meth:`_drive_losing`)."""
+        self.first_failed = False
+        """The last refinement failed at its first step, every try of it failing for its own
+        sake (not out of time, and no later step reached)."""
         self.at = (0, 0)
         """(index, plan length) of the step being refined, for a progress display."""
         self.blocked = None
@@ -135,6 +138,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         self.divergence = None
         self.observed = None
         self.blocked = None
+        self.first_failed = False
         n = len(plan)
         states = [start]
         segments: list[Segment] = []
@@ -156,6 +160,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
                     return None
                 tries[i] = diverged[i] = blocked[i] = 0
                 if i == 0:
+                    self.first_failed = furthest == 0
                     return None
                 self.stats.backtracks += 1
                 i -= 1

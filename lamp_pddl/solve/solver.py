@@ -208,6 +208,8 @@ class Solver:
         counter" in the model after it went to a table, and the plan never puts it back."""
         self.progress.phase = "refining"
         segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
+        if segments is None and ctx.refiner.first_failed:
+            ctx.dead_start = (start, plan[0])
         if segments is not None:
             end = segments[-1].states[-1] if segments else start
             _, now = self._abstraction(ctx, end)
@@ -232,18 +234,23 @@ class Solver:
         _, now = self._abstraction(ctx, state)
         result.replans += 1
         self.progress.phase = "replanning"
+        # first steps that no sample realised from this state: the replans from here leave them
+        # out. The top-k replans of a Cafe solve began with the same drive (a variant seen in 7
+        # demos) three times, and each spent its whole sample budget on it, 10 s each
+        dead: list = []
         try:
             while True:
                 domain = ctx.domain
                 tried: set[tuple[str, ...]] = set()  # per domain: a repair changes what a plan predicts
                 here = _rebind_init(ctx.problem, domain, now.init)
-                stream = self._replans(ctx, *block_steps(domain, here, ctx.blocked), result)
+                stream = self._replans(ctx, *block_steps(domain, here, ctx.blocked + dead), result)
                 if stream is None:
                     continue  # the learner's resets are out: plan again without them
                 for plan2 in stream:
                     plan2 = reduce_plan(unblocked(plan2, domain), here.init, here.goal)
                     if _seen(tried, plan2):
                         continue
+                    ctx.dead_start = None
                     got = self._refine(ctx, plan2, state, done_plan, prefix_segments + done_segments, depth + 1,
                                        result)
                     if got is not None:
@@ -253,6 +260,9 @@ class Solver:
                         return None
                     if ctx.domain is not domain:
                         break  # repaired further on: plan again from here with the repaired actions
+                    if ctx.dead_start is not None and ctx.dead_start[0] is state and plan2:
+                        dead.append(plan2[0])
+                        break  # plan again from here without that first step
                 else:
                     return None
         except PlannerTimeout:
@@ -337,6 +347,8 @@ class _Context:
     """The model's actions have resets of the learner's (see :attr:`SolveResult.learned_resets_dropped`)."""
     blocked: list = field(default_factory=list)
     """Ground steps refinement showed cannot follow their predecessor (:mod:`lamp_pddl.solve.blocked`)."""
+    dead_start: tuple | None = None
+    """(state, step) of the last refinement that failed at its first step (see :meth:`Solver._refine`)."""
 
 
 def _after(first, plans):

@@ -226,3 +226,67 @@ def test_the_fast_downward_search_is_chosen_by_name_and_an_unknown_one_is_refuse
     with pytest.raises(SystemExit):
         main(["solve", "m", "t.yaml", "-o", "o", "--fd-search", "astar"])
     assert "lama-first-typed" in capsys.readouterr().err
+
+
+def test_a_replan_whose_first_step_no_sample_realises_is_planned_again_without_it(model_dir, monkeypatch):
+    # after a divergence the replans from there began with the same unrealisable step (a Cafe
+    # drive), each spending the step's whole sample budget: the second replan leaves it out
+    from hand_models import packing_scene
+    from lamp_pddl.solve.blocked import blocked_name
+    from lamp_pddl.solve.motions import Segment
+    from lamp_pddl.solve.refine import RefineStats
+    from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver, _Context
+
+    backend, view, task, domain, problem, _ = packing_scene(load_model(model_dir), 1)
+    links = backend.forward_kinematics(np.array(task.initial.joints))
+
+    def ground(op):
+        return op.ground([next(o for o in problem.all_objects if o.type == v.type) for v in op.parameters],
+                         domain.types)
+
+    dead, fine = ground(domain.operators[0]), ground(domain.operators[1])
+    assert dead.operator.name != fine.operator.name
+
+    class FailsOnDead:
+        blocked = observed = None
+
+        def __init__(self):
+            self.stats, self.calls = RefineStats(), []
+
+        def refine(self, plan, start, deadline=None, stall=None):
+            self.calls.append([s.operator.name for s in plan])
+            self.divergence, self.first_failed = None, False
+            if len(self.calls) == 1:  # the first plan diverges at once: replan from the start
+                self.divergence = (0, [], start)
+                return None
+            if plan[0].operator.name == dead.operator.name:
+                self.first_failed = True
+                return None
+            return [Segment([start], [links]) for _ in plan]
+
+    asked = []
+
+    class Plans:
+        name = "stand-in"
+
+        def plans(self, d, p, k, timeout):
+            blocked = {a.predicate.name for a in p.init if a.predicate.name.startswith("blocked_")}
+            asked.append(blocked)
+            if blocked_name(dead.operator.name) not in blocked:
+                yield [dead, fine]
+                yield [dead]
+            yield [fine]
+
+    # the stand-in plans are not valid plans of the model: refined as they come
+    monkeypatch.setattr("lamp_pddl.solve.solver.reduce_plan", lambda plan, init, goal: list(plan))
+    refiner = FailsOnDead()
+    solver = Solver(None, Plans(), config=SolveConfig(max_replans=1))
+    met = type(problem)(problem.name, problem.domain, problem.objects, problem.init,
+                        frozenset(sorted(problem.init, key=lambda a: a.pddl())[:1]))
+    ctx = _Context(view, domain, met, refiner, time.monotonic() + 60, backend)
+    result = SolveResult("unsolvable", 1)
+    done = solver._refine(ctx, [fine], task.initial, [], [], 0, result)
+    assert done is not None and [s.operator.name for s in done[0]] == [fine.operator.name]
+    # refined: the diverging plan, the plan with the dead first step, then the replan without it
+    assert refiner.calls == [[fine.operator.name], [dead.operator.name, fine.operator.name], [fine.operator.name]]
+    assert asked == [set(), {blocked_name(dead.operator.name)}]
