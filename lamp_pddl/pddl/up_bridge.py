@@ -66,6 +66,25 @@ def _signature_names(domain: Domain) -> dict[tuple[str, int], str]:
     return names
 
 
+class KindOnceProblem(upm.Problem):
+    """A UP problem whose kind, once :meth:`freeze_kind` is called, is not computed again.
+
+    UP derives a problem's kind by walking every action and expression, and asks for it about
+    seven times per solve (the engine's support check, the PDDL writer, Fast Downward's
+    options): 0.06 s each on a learned 8-can Cafe problem, 0.4 s of every 3.9-s plan. A
+    planner freezes it just before solving; the problem must not change after that."""
+
+    _frozen_kind = None
+
+    @property
+    def kind(self):
+        return self._frozen_kind if self._frozen_kind is not None else super().kind
+
+    def freeze_kind(self) -> None:
+        self._frozen_kind = None
+        self._frozen_kind = super().kind
+
+
 def to_up(domain: Domain, problem: Problem | None = None) -> upm.Problem:
     """A UP problem for ``domain`` (and ``problem``'s objects, init and goal, if given).
 
@@ -75,7 +94,7 @@ def to_up(domain: Domain, problem: Problem | None = None) -> upm.Problem:
     if problem is not None and problem.domain != domain:
         raise ValueError(f"problem {problem.name} belongs to domain {problem.domain.name}, not to {domain.name}")
     env = _environment()
-    up = upm.Problem(problem.name if problem else domain.name, env)
+    up = KindOnceProblem(problem.name if problem else domain.name, env)
     utypes: dict[str, upm.Type] = {}
 
     def utype(t: Type) -> upm.Type:

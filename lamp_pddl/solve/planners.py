@@ -200,6 +200,9 @@ class OneshotPlanner:
                 **({"fast_downward_search_config": search} if search else {}))
         else:
             engine = UPOneshot(name=self.engine)
+        freeze = getattr(up_problem, "freeze_kind", None)
+        if freeze is not None:
+            freeze()  # finished: forbid.py adds to it only before this
         with engine as planner:
             try:
                 res = planner.solve(up_problem, timeout=timeout)

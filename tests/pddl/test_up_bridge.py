@@ -44,6 +44,26 @@ def test_round_trip_through_up():
         to_up(HIERARCHY, PROBLEM)
 
 
+def test_a_frozen_problem_kind_is_computed_once_and_not_before(monkeypatch):
+    from unified_planning.model import Fluent
+    from unified_planning.shortcuts import BoolType
+
+    calls = []
+    real = upm.Problem._kind_factory
+    monkeypatch.setattr(upm.Problem, "_kind_factory", lambda self: calls.append(1) or real(self))
+    up = to_up(DOMAIN, PROBLEM)
+    up.kind
+    # still open: what forbid.py adds afterwards is seen, the kind computed afresh
+    up.add_fluent(Fluent("mark", BoolType()), default_initial_value=False)
+    up.kind
+    assert len(calls) == 2
+    up.freeze_kind()
+    frozen = up.kind
+    assert len(calls) == 3
+    assert up.kind is frozen and up.kind is frozen and len(calls) == 3
+    assert not hasattr(upm.Problem(), "freeze_kind")  # UP's own problems are left alone
+
+
 def test_written_files_keep_our_names_and_parse_with_both_parsers(tmp_path):
     dom, prob = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
     assert write_domain_pddl(DOMAIN, dom) == dom and write_problem_pddl(DOMAIN, PROBLEM, prob) == prob
