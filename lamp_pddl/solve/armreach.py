@@ -37,6 +37,10 @@ class ArmReach:
             return False  # above or below every sampled height, by more than a band
         return float(np.hypot(relative[0], relative[1])) <= float(np.nanmax(near)) + self.margin
 
+    def reaches_from(self, base: Pose, target: Pose) -> bool:
+        """:meth:`reaches` for ``target`` (world frame) with the base link at ``base``."""
+        return self.reaches(_relative(base, target))
+
 
 _CACHE: dict[tuple, ArmReach] = {}
 

@@ -60,7 +60,7 @@ class Motions:
             return True
         reach = arm_reach(b, self.gripper, bases[0])
         base = b.forward_kinematics(q, [bases[0]])[bases[0]]
-        return reach.reaches(np.asarray((base.inverse() @ gripper_pose).position, dtype=float))
+        return reach.reaches_from(base, gripper_pose)
 
     def _base_joints(self) -> tuple[str, ...]:
         """The planar base's (x, y, yaw) joints; empty for a fixed or free-flying robot."""

@@ -67,21 +67,30 @@ class EffectPredictor:
         if then is not None and held:
             after = checked(then)
             ask = [k for k, ok in enumerate(out) if ok]
-            emptied = [(WorldState(worlds[k][0].poses, state.joints, {**state.held, self.gripper: None}),
-                        worlds[k][1]) for k in ask]
-            released = self.view.abstract_many(emptied) if after else [after] * len(ask)
+            if after:
+                released = self.view.abstract_many(
+                    [(WorldState(worlds[k][0].poses, state.joints, {**state.held, self.gripper: None}), worlds[k][1])
+                     for k in ask])
+            else:
+                released = [after] * len(ask)
+            spec, others = self._support_of(held, state)  # only the held body moves between candidates
             for k, atoms in zip(ask, released):
-                out[k] = after <= atoms and self._rests(held, worlds[k][0])
+                out[k] = after <= atoms and check_support(spec, worlds[k][0].poses[held], others).supported
             self._then[0] += len(ask)
             self._then[1] += sum(out[k] for k in ask)
         return [(2 if extra and extra <= atoms else 1) if ok else 0 for ok, atoms in zip(out, predicted)]
 
-    def _rests(self, held: str, world: WorldState) -> bool:
-        """Would ``held``, let go where ``world`` has it, rest on the other bodies there?"""
+    def _support_of(self, held: str, state: WorldState) -> tuple:
+        """``(held's spec, the bodies it may rest on in state)`` for :func:`check_support`."""
         scene = self.view.scene
         others = [(f.spec, f.pose) for f in scene.fixed]
-        others += [(scene.body(n), p) for n, p in world.poses.items() if n != held and n not in world.held.values()]
-        return check_support(scene.body(held), world.poses[held], others).supported
+        others += [(scene.body(n), p) for n, p in state.poses.items() if n != held and n not in state.held.values()]
+        return scene.body(held), others
+
+    def _rests(self, held: str, world: WorldState) -> bool:
+        """Would ``held``, let go where ``world`` has it, rest on the other bodies there?"""
+        spec, others = self._support_of(held, world)
+        return check_support(spec, world.poses[held], others).supported
 
     def _predicted_worlds(self, state: WorldState, targets: list[Pose], kind: str,
                           base_links: dict[str, Pose] | None = None) -> list[tuple[WorldState, dict[str, Pose]]]:
