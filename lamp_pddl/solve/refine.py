@@ -41,6 +41,7 @@ import numpy as np
 
 from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
+from lamp_pddl.learn.objects import MOVABLE
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.motions import Motions, Segment
@@ -192,6 +193,8 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
                         and tries[i] < self.cfg.samples_per_step:
                     diverged[i] += 1
                     continue
+                if self.observed is None:
+                    self.observed = self._hand_left(plan[i], states[i], seg, later[i])
                 self.divergence = (sum(len(x.states) for x in segments) + len(seg.states), segments + [seg],
                                    seg.states[-1])
                 return None
@@ -350,6 +353,31 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
                     return seg
             self.backend.set_state(state)
         return None
+
+    def _hand_left(self, step, before: WorldState, seg: Segment, later: set):
+        """``(step, items)`` for the solver to repair when the step moved the hand away from
+        bodies the step does not name, and the rest of the plan needed the hand still there.
+
+        The hand cannot be at two bodies at once, but a learned approach names only the body it
+        goes to: in the demos no other body was at the hand. A plan then approaches one block,
+        then another, and grasps the first, "still at the hand"; the divergence replans from
+        where the hand really is, and the next plan does the same the other way round (a
+        learned flat_stack_4 Jenga solve alternated between two blocks for its last 80 s).
+        Only the hand's relations to movable bodies lift
+        (:func:`~lamp_pddl.solve.repair.liftable` with the gripper as the step's body): a base
+        relation lost in a placement may be the whole-body reach's doing, not the action's, and
+        a region of the hand over a table is large and overlaps others, so leaving it depends on
+        where the step went. Lifted in Cafe ("an approach to a can takes the hand off every
+        other table"), it made the next plans put the arm back over a table first, and two 8-can
+        tasks solved before ran out of time."""
+        was = set(self.view.abstract(before, self._links(before)))
+        now = set(self.view.abstract(seg.states[-1], seg.links[-1]))
+        lost = (set(later) & was) - now - self._named(step.delete_effects)
+        objs = self.view.objects
+        if not lost or any(a[1][0] != self.gripper or objs[self.view.index(a[1][1])].role != MOVABLE for a in lost):
+            return None
+        items = liftable([self._body[o.name] for o in step.objects], lost, before.held.get(self.gripper))
+        return (step, items) if items is not None else None
 
     def _keep_reachable(self, step, state: WorldState, keep: set, rounds: int = 4) -> bool:
         """Does some base pose (collisions aside) give the step's effects and keep ``keep``?

@@ -148,3 +148,52 @@ def test_a_step_whose_result_breaks_the_rest_of_the_plan_is_sampled_again_before
         assert refiner.refine(plan, task.initial) is None
         assert refiner.stats.failures[why] == 1 + retries
         assert refiner.divergence is not None and len(refiner.divergence[1]) == 1 and refiner.observed is None
+
+
+def test_a_hand_that_left_a_body_the_plan_still_needs_at_it_is_reported_as_a_side_effect_to_repair():
+    # the plan approaches can1, then can2, then grasps can1 "still at the hand" (the approach
+    # names only the can it goes to). Refining the second approach takes the hand away from
+    # can1, so the grasp's precondition is false: the refiner reports the divergence and, as
+    # the hand relation it lost lifts, the side effect, which the solver turns into a reset
+    from lamp_pddl.solve.relaxation import relax
+    from lamp_pddl.solve.repair import resets_for
+
+    b, view, task, domain, problem, _ = packing_scene(load_any_model("expert:packing"), 2)
+    loose = relax(domain, {p.name for p in domain.predicates if p.name.startswith("free_")})
+    objs = {o.name: o for o in problem.all_objects}
+
+    def step(name, *args):
+        return loose.operator_named(name).ground([objs[a] for a in args], loose.types)
+
+    plan = [step("approach", "gripper1", "can1", "table1"), step("approach", "gripper1", "can2", "table1"),
+            step("grasp", "gripper1", "can1", "table1")]
+    refiner = Refiner(b, view, RefineConfig(divergence_retries=1))
+    assert refiner.rest_applicable(plan, task.initial)
+    assert refiner.refine(plan, task.initial) is None
+    assert refiner.stats.failures["next step's preconditions false in the refined state"] == 2
+    assert refiner.divergence is not None and len(refiner.divergence[1]) == 2
+    step_, items = refiner.observed
+    assert step_ is plan[1]
+    g = [v.type.name for v in loose.operator_named("approach").parameters].index("gripper")
+    assert items == (("gripper_can_1", 0, g),)
+    resets = resets_for(loose, "approach", items)
+    (reset,) = resets
+    assert (reset.predicate.name, reset.none.name, reset.position) == ("gripper_can_1", "gripper_can_0", 0)
+    # not needed later, or lost by a body other than the hand: nothing to report
+    before, seg = refiner.divergence[1][0].states[-1], refiner.divergence[1][1]
+    assert refiner._hand_left(plan[1], before, seg, set()) is None
+    assert refiner._hand_left(plan[1], before, seg, {("table_can_1", ("table", "can2"))}) is None
+    # the hand's relation to a static body the step does not name (a region over the box)
+    # does not lift either: one the hand had before the step (seen through a wrapped
+    # abstraction) and lost
+    atom = ("gripper_box_1", (refiner.gripper, "box1"))
+    lost_can = ("gripper_can_1", (refiner.gripper, "can1"))
+    view_type, plain = type(refiner.view), type(refiner.view).abstract
+    try:
+        view_type.abstract = lambda self, state, links: plain(self, state, links) | ({atom} if state is before else set())
+        assert refiner._hand_left(plan[1], before, seg, {lost_can}) == (plan[1], items)
+        assert refiner._hand_left(plan[1], before, seg, {atom}) is None
+        assert refiner._hand_left(plan[1], before, seg, {atom, lost_can}) is None
+    finally:
+        view_type.abstract = plain
+    b.set_state(task.initial)
