@@ -374,7 +374,8 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         now = set(self.view.abstract(seg.states[-1], seg.links[-1]))
         lost = (set(later) & was) - now - self._named(step.delete_effects)
         objs = self.view.objects
-        if not lost or any(a[1][0] != self.gripper or objs[self.view.index(a[1][1])].role != MOVABLE for a in lost):
+        if not lost or any(len(a[1]) != 2 or a[1][0] != self.gripper or objs[self.view.index(a[1][1])].role != MOVABLE
+                           for a in lost):
             return None
         items = liftable([self._body[o.name] for o in step.objects], lost, before.held.get(self.gripper))
         return (step, items) if items is not None else None

@@ -194,6 +194,10 @@ def test_a_hand_that_left_a_body_the_plan_still_needs_at_it_is_reported_as_a_sid
         assert refiner._hand_left(plan[1], before, seg, {lost_can}) == (plan[1], items)
         assert refiner._hand_left(plan[1], before, seg, {atom}) is None
         assert refiner._hand_left(plan[1], before, seg, {atom, lost_can}) is None
+        # nor does "region 1 of the hand has room" (one body: not a relation to another body)
+        room = ("free_gripper_box_1", (refiner.gripper,))
+        view_type.abstract = lambda self, state, links: plain(self, state, links) | ({room} if state is before else set())
+        assert refiner._hand_left(plan[1], before, seg, {room, lost_can}) is None
     finally:
         view_type.abstract = plain
     b.set_state(task.initial)
