@@ -136,11 +136,14 @@ class TargetSampler:
             return self._placements(b, [world[a] @ rel for rel in rels], grasp, g)
         if held is not None and a == held and self._stays(b, held):
             # b's frame in a sample is one of b's equivalent frames: each of them puts the held
-            # body elsewhere around b (a leg on a cross plank's top, or under it)
+            # body elsewhere around b (a leg on a cross plank's top, or under it). Those inside
+            # another body are left out, as for placements relative to the held body: a Jenga
+            # block "on top of" block 3 turned over is under it, where block 2 is, and every
+            # candidate a flip-symmetric region gave there was in collision (40 of 40)
             grasp = g.inverse() @ world[held]
             turns = self._symmetries(b)
             poses = [world[b] @ h @ rel.inverse() for rel in self._sample_relative(a, b, region, n) for h in turns]
-            return self._placements(a, poses, grasp, g)
+            return self._placements(a, [p for p in poses if not self._overlaps_at(a, p, world)], grasp, g)
         return []
 
     def _grasp_targets(self, step, obj: str, state: WorldState) -> list[Pose]:
@@ -289,8 +292,12 @@ class TargetSampler:
 
     def _overlaps(self, a: str, b: str, rel: Pose, world: dict[str, Pose]) -> bool:
         """Would ``b`` at ``rel`` (in ``a``'s frame) overlap a body of its own type? (skips hopeless IK)"""
+        return self._overlaps_at(b, world[a] @ rel, world)
+
+    def _overlaps_at(self, b: str, pose: Pose, world: dict[str, Pose]) -> bool:
+        """Would ``b`` at world ``pose`` overlap a body of its own type (centres closer than its size)?"""
         ob = self.view.objects[self.view.index(b)]
-        p = (world[a] @ rel).position
+        p = pose.position
         for o in self.view.objects:
             if o.type == ob.type and o.name != b and o.name in world:
                 q = world[o.name].position

@@ -70,6 +70,19 @@ def test_a_held_body_placed_relative_to_a_symmetric_one_is_tried_on_every_side_o
     assert len(targets) >= 4 * refiner.cfg.candidates
     assert max(legs) > 0.06 and min(legs) < -0.06  # on top of the cross and under it
 
+    # a plank standing where the leg would hang under the cross: the turns that put the held
+    # plank inside it are left out (IK would only find poses in collision), the others stay
+    under = min(targets, key=lambda t: (t @ top_grasp).position[2]) @ top_grasp
+    state = WorldState({**poses, "plank7": under}, task.initial.joints, {b.grippers[0]: "plank8"})
+    b.set_state(state)
+    refiner = Refiner(b, view)
+    targets = refiner._region_targets("plank8", "plank6", across, state, "plank8")
+    held = [(t @ top_grasp).position for t in targets]
+    inside = [p for p in held if np.hypot(*(np.subtract(p, under.position)[:2])) < 0.02
+              and abs(p[2] - under.position[2]) < 0.01]
+    assert inside == [] and max(p[2] for p in held) - cross_z > 0.06
+    b.set_state(task.initial)
+
 
 def _room_naive(probes, occupied, candidates, clear, tall):
     """The packing as first written: one numpy pass per probe."""
