@@ -132,7 +132,8 @@ class TargetSampler:
         if held is not None and b == held and self._stays(a, held):
             grasp = g.inverse() @ world[held]
             rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
-            rels = [rel for rel in rels if not self._overlaps(a, b, rel, world)][: self.cfg.placements]
+            inside = self._overlapping(b, [world[a] @ rel for rel in rels], world)
+            rels = [rel for rel, bad in zip(rels, inside) if not bad][: self.cfg.placements]
             return self._placements(b, [world[a] @ rel for rel in rels], grasp, g)
         if held is not None and a == held and self._stays(b, held):
             # b's frame in a sample is one of b's equivalent frames: each of them puts the held
@@ -143,7 +144,8 @@ class TargetSampler:
             grasp = g.inverse() @ world[held]
             turns = self._symmetries(b)
             poses = [world[b] @ h @ rel.inverse() for rel in self._sample_relative(a, b, region, n) for h in turns]
-            return self._placements(a, [p for p in poses if not self._overlaps_at(a, p, world)], grasp, g)
+            inside = self._overlapping(a, poses, world)
+            return self._placements(a, [p for p, bad in zip(poses, inside) if not bad], grasp, g)
         return []
 
     def _grasp_targets(self, step, obj: str, state: WorldState) -> list[Pose]:
@@ -290,20 +292,17 @@ class TargetSampler:
                  for k in range(n)]
         return [rel @ t for rel in rels for t in turns]
 
-    def _overlaps(self, a: str, b: str, rel: Pose, world: dict[str, Pose]) -> bool:
-        """Would ``b`` at ``rel`` (in ``a``'s frame) overlap a body of its own type? (skips hopeless IK)"""
-        return self._overlaps_at(b, world[a] @ rel, world)
-
-    def _overlaps_at(self, b: str, pose: Pose, world: dict[str, Pose]) -> bool:
-        """Would ``b`` at world ``pose`` overlap a body of its own type (centres closer than its size)?"""
+    def _overlapping(self, b: str, poses: list[Pose], world: dict[str, Pose]) -> np.ndarray:
+        """Per world pose of ``b``: would it overlap a body of its own type (centres closer than
+        its size)? One numpy pass over all poses and bodies (skips hopeless IK)."""
         ob = self.view.objects[self.view.index(b)]
-        p = pose.position
-        for o in self.view.objects:
-            if o.type == ob.type and o.name != b and o.name in world:
-                q = world[o.name].position
-                if np.hypot(p[0] - q[0], p[1] - q[1]) < 2 * ob.radius - 1e-3 and abs(p[2] - q[2]) < 2 * ob.half_extents[2]:
-                    return True
-        return False
+        others = [world[o.name].position for o in self.view.objects
+                  if o.type == ob.type and o.name != b and o.name in world]
+        if not poses or not others:
+            return np.zeros(len(poses), dtype=bool)
+        d = np.array([p.position for p in poses])[:, None, :] - np.array(others)[None, :, :]
+        close = (np.hypot(d[..., 0], d[..., 1]) < 2 * ob.radius - 1e-3) & (np.abs(d[..., 2]) < 2 * ob.half_extents[2])
+        return close.any(axis=1)
 
     def _rank_by_room(self, a: str, b: str, region, rels: list[Pose], world: dict[str, Pose]) -> list[Pose]:
         """Placements of ``b`` relative to ``a``, most room left for further ``b``-type bodies first.
