@@ -132,9 +132,9 @@ class TargetSampler:
         if held is not None and b == held and self._stays(a, held):
             grasp = g.inverse() @ world[held]
             rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
-            inside = self._overlapping(b, [world[a] @ rel for rel in rels], world)
-            rels = [rel for rel, bad in zip(rels, inside) if not bad][: self.cfg.placements]
-            return self._placements(b, [world[a] @ rel for rel in rels], grasp, g)
+            poses = [world[a] @ rel for rel in rels]
+            inside = self._overlapping(b, poses, world)
+            return self._placements(b, [p for p, bad in zip(poses, inside) if not bad][: self.cfg.placements], grasp, g)
         if held is not None and a == held and self._stays(b, held):
             # b's frame in a sample is one of b's equivalent frames: each of them puts the held
             # body elsewhere around b (a leg on a cross plank's top, or under it). Those inside
