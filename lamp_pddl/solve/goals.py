@@ -1,7 +1,10 @@
 """Goal transcription: a task's geometric goal -> atoms of the learned vocabulary (paper Sec. 4).
 
-* **Structure** (Keva, Jenga): objects of each slot type are assigned to the slots in name order
-  (a naming, not an ordering: the planner decides what is built when); the goal is every region
+* **Structure** (Keva, Jenga): objects of each slot type are assigned to the slots in name order,
+  numbers in names compared as numbers (``block2`` before ``block10``: the order a scene lists
+  its objects in; lexicographically, a tower's first layer would take blocks 1, 10 and 11, from
+  deep inside a supply laid out in that order). A naming, not an ordering: the planner decides
+  what is built when. The goal is every region
   relation that holds in that goal configuration among goal objects and their reference bodies
   (markers, scenery, each other).
 * **Regions** (Packing, Cafe): for "object on/inside body S" the learned region of the pair
@@ -16,6 +19,8 @@ demonstration); a geometric goal is met by objects at rest, not by objects still
 goal with nothing the vocabulary can express raises :class:`GoalTranscriptionError`.
 """
 from __future__ import annotations
+
+import re
 
 import numpy as np
 
@@ -44,6 +49,11 @@ def _region_atoms(view: TaskView, state: WorldState, links, goal_objects: set[st
     return frozenset(out)
 
 
+def natural_key(name: str) -> tuple:
+    """Sort key comparing the digit runs of a name as numbers (``block2`` < ``block10``)."""
+    return tuple((0, int(part), part) if part.isdigit() else (1, 0, part) for part in re.findall(r"\d+|\D+", name))
+
+
 def goal_configuration(task: Task) -> tuple[WorldState, set[str]]:
     """The initial state with every goal object at its goal pose (structure and pose goals)."""
     goal = task.goal
@@ -54,7 +64,7 @@ def goal_configuration(task: Task) -> tuple[WorldState, set[str]]:
             by_type.setdefault(m.type, []).append(m.name)
         used: set[str] = set()
         for t, world in goal.world_slots():
-            free = [n for n in sorted(by_type.get(t, [])) if n not in used]
+            free = [n for n in sorted(by_type.get(t, []), key=natural_key) if n not in used]
             if not free:
                 raise GoalTranscriptionError(f"the structure needs more objects of type {t!r} than the scene has")
             used.add(free[0])
