@@ -181,7 +181,7 @@ def load_expert(directory: str | Path):
     order = type_order(tuple(objects.values()))
     holding = tuple(sorted((p.types[0].name, p.types[1].name) for p in domain.predicates
                            if p.name.startswith("holding_")))
-    return LearnedModel(domain.name, types, order, regions, _actions(domain), _free_pairs(regions, objects),
+    return LearnedModel(domain.name, types, order, regions, _actions(domain), _free_pairs(regions, objects, domain),
                         {"expert": str(directory)}, holding)
 
 
@@ -270,14 +270,23 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
     return out
 
 
-def _free_pairs(regions: dict, objects: dict) -> tuple:
+def _free_pairs(regions: dict, objects: dict, domain=None) -> tuple:
+    """Pairs with ``free_`` relations: those whose primary is a robot part or movable (as a
+    learned model's), and those of a goal marker whose ``free_`` relations ``domain`` declares
+    ("slot k of the marker is empty": a hand-written model may know a structure's slots, which
+    one-object demonstrations cannot teach)."""
     from lamp_pddl.learn.objects import STATIC
 
-    return tuple(t for t in sorted(regions) if objects[t[0]].role != STATIC)
+    declared = set()
+    for p in (domain.predicates if domain is not None else ()):
+        m = _NAME.match(p.name)
+        if m and m.group(1) and objects.get(m.group(2)) is not None and objects[m.group(2)].marker:
+            declared.add((m.group(2), m.group(3)))
+    return tuple(t for t in sorted(regions) if objects[t[0]].role != STATIC or t in declared)
 
 
 def _check_predicates(domain, regions: dict, objects: dict, path: Path) -> None:
-    free = set(_free_pairs(regions, objects))
+    free = set(_free_pairs(regions, objects, domain))
     for p in domain.predicates:
         if p.name.startswith("holding_"):
             types = tuple(t.name for t in p.types)

@@ -273,3 +273,77 @@ def test_keva_expert_builds_a_pi_and_the_trajectory_validates(tmp_path):
     assert sum(s.startswith("(leg_at_slot_") for s in steps) == 2
     assert [s.split()[0] for s in steps if s.startswith("(cross_")] == ["(cross_on_slots_12"]
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
+
+
+def test_jenga_expert_files_are_what_its_generator_writes():
+    from lamp_pddl.domains.jenga import expert_model
+
+    d = expert_dir("jenga")
+    assert (d / "expert.yaml").read_text() == expert_model.expert_yaml()
+    assert (d / "domain.pddl").read_text() == expert_model.expert_pddl()
+
+
+def test_jenga_expert_lays_no_block_under_another_so_every_block_is_laid_on_blocks_already_there():
+    from lamp_pddl.domains.jenga import expert_model as em
+    from lamp_pddl.domains.jenga.structures import BH
+
+    slots, above = em.model_slots()
+    assert len(set(slots)) == len(slots) and slots == sorted(slots)
+    tower = em.structure_slots("jenga_tower_6")
+    assert set(tower[3:]) <= set(above[tower[0]]) and set(tower[3:]) <= set(above[tower[1]])  # crosswise layer
+    pyramid = em.structure_slots("pyramid_6")
+    assert pyramid[3] in above[pyramid[0]] and pyramid[3] in above[pyramid[1]] and pyramid[3] not in above[pyramid[2]]
+    for name in em.FLAT:  # every block above the table lies on a block of its own structure
+        own = em.structure_slots(name)
+        assert all(any(s in above[t] for t in own) for s in own if s.z > BH / 2), name
+    pddl = (expert_dir("jenga") / "domain.pddl").read_text()
+    k = slots.index(tower[0]) + 1
+    laying = pddl[pddl.index(f"(:action place_at_slot_{k}\n"):]
+    laying = laying[:laying.index(":effect")]
+    assert all(f"(free_loc_block_{slots.index(t) + 1} ?m)" in laying for t in tower[3:])
+
+
+def test_jenga_expert_names_each_block_by_its_slot_and_knows_which_slots_are_empty():
+    from lamp_pddl.solve.goals import goal_configuration
+
+    model = load_any_model("expert:jenga")
+    task = get_domain("jenga").test_task("jenga_tower_6")
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    init = view.abstract(task.initial, links)
+    n = len(model.regions[("loc", "block")])
+    assert {(f"free_loc_block_{k}", ("goal1",)) for k in range(1, n + 1)} <= init
+    assert {("table_block_1", ("table", f"block{i}")) for i in range(1, 7)} <= init
+    assert ("base_gripper_1", ("base", "gripper")) in init
+    goal = {a for a in transcribe(view, task, links, np.random.default_rng(0)) if not a[0].startswith("gripper")}
+    slots = {args[1]: p for p, args in goal if p.startswith("loc_block_")}
+    assert sorted(slots) == [f"block{i}" for i in range(1, 7)] and len(set(slots.values())) == 6
+    assert {a for a in goal if a[0] == "table_block_1"} == {("table_block_1", ("table", f"block{i}")) for i in (1, 2, 3)}
+    assert len(goal) == 9  # slots and the first layer on the table: no block-block relation
+    done, _ = goal_configuration(task)
+    after = view.abstract(done, links)
+    occupied = {int(p.rsplit("_", 1)[1]) for p in slots.values()}
+    assert {k for k in range(1, n + 1) if (f"free_loc_block_{k}", ("goal1",)) not in after} == occupied
+
+
+def test_a_free_relation_of_fixed_scenery_is_still_refused(tmp_path):
+    d = _copy(tmp_path)
+    text = (d / "domain.pddl").read_text().replace("(free_gripper_can_1 ?g - gripper)",
+                                                  "(free_box_can_1 ?b - box) (free_gripper_can_1 ?g - gripper)")
+    (d / "domain.pddl").write_text(text)
+    with pytest.raises(InputError, match="free_box_can_1"):
+        load_expert(d)
+
+
+def test_jenga_expert_builds_a_two_layer_tower_and_the_trajectory_validates(tmp_path):
+    task_file = get_domain("jenga").test_task("jenga_tower_6").save(tmp_path / "task.yaml")
+    out = tmp_path / "out"
+    assert main(["solve", "expert:jenga", str(task_file), "-o", str(out), "--timeout", "180", "--quiet"]) == 0
+    result = json.loads((out / "result.json").read_text())
+    assert result["status"] == "solved" and result["n_objects"] == 6
+    steps = (out / "plan.txt").read_text().splitlines()
+    assert sum(s.startswith("(place_at_slot_") for s in steps) == 6
+    assert sum(s.startswith("(drive_") for s in steps) == 12  # to each block, and to the marker with it
+    assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0

@@ -55,7 +55,8 @@ class LearnedModel:
         """The model's relations over the objects of any scene (e.g. a test task)."""
         pvs = [PairVocabulary(t, self.regions[t.types]) for t in pair_tables(objects, grippers)
                if t.types in self.regions]
-        return Vocabulary(objects, tuple(pvs), frozenset(self.holding_pairs), frozenset(self.empty_types))
+        return Vocabulary(objects, tuple(pvs), frozenset(self.holding_pairs), frozenset(self.empty_types),
+                          frozenset(self.free_pairs))
 
     def predicate_signatures(self) -> list[tuple[str, tuple[str, ...]]]:
         out = []

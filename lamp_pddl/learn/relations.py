@@ -67,8 +67,12 @@ class Vocabulary:
     """The invented relations of a model, evaluated on learner objects."""
 
     def __init__(self, objects: tuple[LearnerObject, ...], pairs: tuple[PairVocabulary, ...],
-                 holding: frozenset[tuple[str, str]] = frozenset(), empty: frozenset[str] = frozenset()):
+                 holding: frozenset[tuple[str, str]] = frozenset(), empty: frozenset[str] = frozenset(),
+                 free: frozenset[tuple[str, str]] | None = None):
         self.objects = objects
+        self.free_types = free
+        """Type pairs with ``free_`` relations (a model's ``free_pairs``); None: those whose primary
+        is not static, the learner's rule (see the module doc)."""
         self.pairs = tuple(p for p in pairs if p.regions)
         self.holding = tuple(p for p in self.pairs if p.table.has_channel and p.table.types in holding)
         """Gripper pairs with a ``holding_t1_t2`` relation."""
@@ -124,6 +128,8 @@ class Vocabulary:
         return out
 
     def _has_free(self, pv: PairVocabulary) -> bool:
+        if self.free_types is not None:
+            return pv.table.types in self.free_types
         return self.objects[pv.table.pairs[0][0]].role != STATIC
 
     def none_predicates(self) -> set[str]:

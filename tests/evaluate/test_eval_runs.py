@@ -145,7 +145,18 @@ def test_a_bad_demo_list_on_the_command_line_is_named(tmp_path, capsys):
 def test_a_domain_without_an_expert_model_gets_learned_rows_only(monkeypatch, tmp_path):
     from lamp_pddl.evaluate import runs
 
-    assert runs.has_expert("packing") and not runs.has_expert("jenga")
+    assert all(runs.has_expert(d) for d in ("cafe", "dinner", "jenga", "keva", "packing"))
+    # a plugin's domain may come without one: jenga, as if its expert directory were missing
+    import lamp_pddl.expert as expert
+    from lamp_pddl.errors import InputError
+
+    def no_jenga(domain, real=expert.expert_dir):
+        if domain == "jenga":
+            raise InputError("domain", "no expert", "write one")
+        return real(domain)
+
+    monkeypatch.setattr(expert, "expert_dir", no_jenga)
+    assert not runs.has_expert("jenga") and runs.has_expert("packing")
     seen = []
     def fake_run(cfg, out, pending, rows, show, quiet):  # what would be solved, without solving it
         seen.extend(pending)

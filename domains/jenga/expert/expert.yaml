@@ -1,0 +1,322 @@
+# Hand-coded regions of the Jenga expert model (see domain.pddl for the actions).
+# WRITTEN BY domains/jenga/expert_model.py (python -m lamp_pddl.domains.jenga.expert_model); do not edit.
+# Positions are the secondary body's centre in the primary's frame (m); orientation is the
+# secondary's xyzw quaternion in that frame; tolerance is the orientation's allowed error (rad).
+# Geometry (domains/jenga, domains/jenga/structures.py): blocks 0.152 x 0.051 x 0.030 (local x
+# length, y width, z height); the table 0.565 x 0.92, its top 0.46 above the floor and 0.23 above
+# its centre; the base frame lies on the floor. The goal marker sits at the structure's first
+# slot and has no symmetry; loc_block_k are the block poses of the flat test structures relative
+# to it (1 mm apart or more: boxes +-1.2 mm, samples +-0.5 mm, 0.2-0.8 mm above the support; the
+# validator accepts gaps up to 4 mm and the task 1 cm).
+# Grasp (domains/jenga.palm_grasp with a = pi / 2): the palm over the block's top face, the tool
+# point 0.0245 m above the block's centre, the fingers (tool z) across the block, within 1 cm of
+# its middle. So the base parks with the block across its heading, 0.52-0.78 m ahead (the demos:
+# 0.70), and the fingers point ahead: reaching a supply block from the supply's edge of the table,
+# the forearm passes over no other block (from the near side it would pass over the front
+# column). The marker is ahead along or across the base's heading, so that the block being placed
+# lies across it. While driving, the hand is raised 0.80 m above the floor 0.70 m ahead of the
+# base (the demos' CLEAR_Z), palm down, fingers ahead.
+schema: lamp_pddl.expert/1
+domain: jenga
+relations:
+  base_block_1:
+    meaning: a block lying flat on the table in reach in front of the base, across the base's heading
+    position: {low: [0.50, -0.08, 0.46], high: [0.80, 0.08, 0.50]}
+    sample: {low: [0.52, -0.03, 0.475], high: [0.78, 0.03, 0.475]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.15
+  base_loc_1:
+    meaning: the goal marker in reach of the base, its x along the base's heading (blocks laid across it come from here)
+    position: {low: [0.30, -0.35, 0.44], high: [0.85, 0.35, 0.52]}
+    sample: {low: [0.35, -0.30, 0.475], high: [0.80, 0.30, 0.475]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.15
+  base_loc_2:
+    meaning: the same, its x across the base's heading (blocks laid along it come from here)
+    position: {low: [0.30, -0.35, 0.44], high: [0.85, 0.35, 0.52]}
+    sample: {low: [0.35, -0.30, 0.475], high: [0.80, 0.30, 0.475]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.15
+  base_gripper_1:
+    meaning: the arm is tucked (the home pose)
+    position: {low: [0.125, 0.137, 0.761], high: [0.145, 0.157, 0.781]}
+    orientation: [0.0224, -0.0289, -0.9993, 0.002]
+    tolerance: 0.1
+  base_gripper_2:
+    meaning: the hand is raised 0.80 m high, 0.70 m ahead of the base, palm down, fingers ahead (to drive, empty or holding)
+    position: {low: [0.66, -0.04, 0.78], high: [0.74, 0.04, 0.82]}
+    sample: {low: [0.69, -0.01, 0.795], high: [0.71, 0.01, 0.805]}
+    orientation: [-0.5, 0.5, -0.5, 0.5]
+    tolerance: 0.15
+  gripper_block_1:
+    meaning: the open hand palm down on the block's top face, fingers across it, within 1 cm of its middle
+    grasp: none
+    position: {low: [-0.012, 0.023, -0.003], high: [0.012, 0.027, 0.003]}
+    sample: {low: [-0.01, 0.0245, -0.0005], high: [0.01, 0.025, 0.0005]}
+    orientation: [0.70710678, 0.0, 0.0, 0.70710678]
+    tolerance: 0.1
+  gripper_block_2:
+    meaning: the hand holds the block at that grasp
+    grasp: holding
+    position: {low: [-0.012, 0.023, -0.003], high: [0.012, 0.027, 0.003]}
+    sample: {low: [-0.01, 0.0245, -0.0005], high: [0.01, 0.025, 0.0005]}
+    orientation: [0.70710678, 0.0, 0.0, 0.70710678]
+    tolerance: 0.1
+  table_block_1:
+    meaning: the block lies flat on the table (any yaw)
+    position: {low: [-0.30, -0.47, 0.2440], high: [0.30, 0.47, 0.2490]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    turn: any
+    tolerance: 0.1
+  loc_block_1:
+    meaning: a slot of layer 0, (0.000, 0.000) m from the marker, along it
+    position: {low: [-0.0012, -0.0012, -0.0020], high: [0.0012, 0.0012, 0.0030]}
+    sample: {low: [-0.0005, -0.0005, 0.0002], high: [0.0005, 0.0005, 0.0008]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_2:
+    meaning: a slot of layer 0, (0.154, 0.000) m from the marker, along it
+    position: {low: [0.1528, -0.0012, -0.0020], high: [0.1552, 0.0012, 0.0030]}
+    sample: {low: [0.1535, -0.0005, 0.0002], high: [0.1545, 0.0005, 0.0008]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_3:
+    meaning: a slot of layer 0, (0.308, 0.000) m from the marker, along it
+    position: {low: [0.3068, -0.0012, -0.0020], high: [0.3092, 0.0012, 0.0030]}
+    sample: {low: [0.3075, -0.0005, 0.0002], high: [0.3085, 0.0005, 0.0008]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_4:
+    meaning: a slot of layer 0, (0.000, 0.052) m from the marker, along it
+    position: {low: [-0.0012, 0.0508, -0.0020], high: [0.0012, 0.0532, 0.0030]}
+    sample: {low: [-0.0005, 0.0515, 0.0002], high: [0.0005, 0.0525, 0.0008]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_5:
+    meaning: a slot of layer 0, (0.000, 0.055) m from the marker, along it
+    position: {low: [-0.0012, 0.0538, -0.0020], high: [0.0012, 0.0562, 0.0030]}
+    sample: {low: [-0.0005, 0.0545, 0.0002], high: [0.0005, 0.0555, 0.0008]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_6:
+    meaning: a slot of layer 0, (0.000, 0.104) m from the marker, along it
+    position: {low: [-0.0012, 0.1028, -0.0020], high: [0.0012, 0.1052, 0.0030]}
+    sample: {low: [-0.0005, 0.1035, 0.0002], high: [0.0005, 0.1045, 0.0008]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_7:
+    meaning: a slot of layer 0, (0.000, 0.110) m from the marker, along it
+    position: {low: [-0.0012, 0.1088, -0.0020], high: [0.0012, 0.1112, 0.0030]}
+    sample: {low: [-0.0005, 0.1095, 0.0002], high: [0.0005, 0.1105, 0.0008]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_8:
+    meaning: a slot of layer 1, (0.000, 0.000) m from the marker, along it
+    position: {low: [-0.0012, -0.0012, 0.0280], high: [0.0012, 0.0012, 0.0330]}
+    sample: {low: [-0.0005, -0.0005, 0.0302], high: [0.0005, 0.0005, 0.0308]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_9:
+    meaning: a slot of layer 1, (0.000, 0.000) m from the marker, across it
+    position: {low: [-0.0012, -0.0012, 0.0280], high: [0.0012, 0.0012, 0.0330]}
+    sample: {low: [-0.0005, -0.0005, 0.0302], high: [0.0005, 0.0005, 0.0308]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_10:
+    meaning: a slot of layer 1, (0.077, 0.000) m from the marker, along it
+    position: {low: [0.0758, -0.0012, 0.0280], high: [0.0782, 0.0012, 0.0330]}
+    sample: {low: [0.0765, -0.0005, 0.0302], high: [0.0775, 0.0005, 0.0308]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_11:
+    meaning: a slot of layer 1, (0.154, 0.000) m from the marker, along it
+    position: {low: [0.1528, -0.0012, 0.0280], high: [0.1552, 0.0012, 0.0330]}
+    sample: {low: [0.1535, -0.0005, 0.0302], high: [0.1545, 0.0005, 0.0308]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_12:
+    meaning: a slot of layer 1, (0.231, 0.000) m from the marker, along it
+    position: {low: [0.2298, -0.0012, 0.0280], high: [0.2322, 0.0012, 0.0330]}
+    sample: {low: [0.2305, -0.0005, 0.0302], high: [0.2315, 0.0005, 0.0308]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_13:
+    meaning: a slot of layer 1, (0.308, 0.000) m from the marker, along it
+    position: {low: [0.3068, -0.0012, 0.0280], high: [0.3092, 0.0012, 0.0330]}
+    sample: {low: [0.3075, -0.0005, 0.0302], high: [0.3085, 0.0005, 0.0308]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_14:
+    meaning: a slot of layer 1, (0.000, 0.028) m from the marker, along it
+    position: {low: [-0.0012, 0.0263, 0.0280], high: [0.0012, 0.0287, 0.0330]}
+    sample: {low: [-0.0005, 0.0270, 0.0302], high: [0.0005, 0.0280, 0.0308]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_15:
+    meaning: a slot of layer 1, (-0.052, 0.052) m from the marker, across it
+    position: {low: [-0.0532, 0.0508, 0.0280], high: [-0.0508, 0.0532, 0.0330]}
+    sample: {low: [-0.0525, 0.0515, 0.0302], high: [-0.0515, 0.0525, 0.0308]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_16:
+    meaning: a slot of layer 1, (0.000, 0.052) m from the marker, across it
+    position: {low: [-0.0012, 0.0508, 0.0280], high: [0.0012, 0.0532, 0.0330]}
+    sample: {low: [-0.0005, 0.0515, 0.0302], high: [0.0005, 0.0525, 0.0308]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_17:
+    meaning: a slot of layer 1, (0.052, 0.052) m from the marker, across it
+    position: {low: [0.0508, 0.0508, 0.0280], high: [0.0532, 0.0532, 0.0330]}
+    sample: {low: [0.0515, 0.0515, 0.0302], high: [0.0525, 0.0525, 0.0308]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_18:
+    meaning: a slot of layer 1, (0.000, 0.083) m from the marker, along it
+    position: {low: [-0.0012, 0.0813, 0.0280], high: [0.0012, 0.0837, 0.0330]}
+    sample: {low: [-0.0005, 0.0820, 0.0302], high: [0.0005, 0.0830, 0.0308]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_19:
+    meaning: a slot of layer 2, (0.000, 0.000) m from the marker, along it
+    position: {low: [-0.0012, -0.0012, 0.0580], high: [0.0012, 0.0012, 0.0630]}
+    sample: {low: [-0.0005, -0.0005, 0.0602], high: [0.0005, 0.0005, 0.0608]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_20:
+    meaning: a slot of layer 2, (0.154, 0.000) m from the marker, along it
+    position: {low: [0.1528, -0.0012, 0.0580], high: [0.1552, 0.0012, 0.0630]}
+    sample: {low: [0.1535, -0.0005, 0.0602], high: [0.1545, 0.0005, 0.0608]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_21:
+    meaning: a slot of layer 2, (0.308, 0.000) m from the marker, along it
+    position: {low: [0.3068, -0.0012, 0.0580], high: [0.3092, 0.0012, 0.0630]}
+    sample: {low: [0.3075, -0.0005, 0.0602], high: [0.3085, 0.0005, 0.0608]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_22:
+    meaning: a slot of layer 2, (0.000, 0.052) m from the marker, along it
+    position: {low: [-0.0012, 0.0508, 0.0580], high: [0.0012, 0.0532, 0.0630]}
+    sample: {low: [-0.0005, 0.0515, 0.0602], high: [0.0005, 0.0525, 0.0608]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_23:
+    meaning: a slot of layer 2, (0.000, 0.055) m from the marker, along it
+    position: {low: [-0.0012, 0.0538, 0.0580], high: [0.0012, 0.0562, 0.0630]}
+    sample: {low: [-0.0005, 0.0545, 0.0602], high: [0.0005, 0.0555, 0.0608]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_24:
+    meaning: a slot of layer 2, (0.000, 0.104) m from the marker, along it
+    position: {low: [-0.0012, 0.1028, 0.0580], high: [0.0012, 0.1052, 0.0630]}
+    sample: {low: [-0.0005, 0.1035, 0.0602], high: [0.0005, 0.1045, 0.0608]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_25:
+    meaning: a slot of layer 3, (0.000, 0.000) m from the marker, along it
+    position: {low: [-0.0012, -0.0012, 0.0880], high: [0.0012, 0.0012, 0.0930]}
+    sample: {low: [-0.0005, -0.0005, 0.0902], high: [0.0005, 0.0005, 0.0908]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_26:
+    meaning: a slot of layer 3, (0.000, 0.000) m from the marker, across it
+    position: {low: [-0.0012, -0.0012, 0.0880], high: [0.0012, 0.0012, 0.0930]}
+    sample: {low: [-0.0005, -0.0005, 0.0902], high: [0.0005, 0.0005, 0.0908]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_27:
+    meaning: a slot of layer 3, (-0.052, 0.052) m from the marker, across it
+    position: {low: [-0.0532, 0.0508, 0.0880], high: [-0.0508, 0.0532, 0.0930]}
+    sample: {low: [-0.0525, 0.0515, 0.0902], high: [-0.0515, 0.0525, 0.0908]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_28:
+    meaning: a slot of layer 3, (0.000, 0.052) m from the marker, across it
+    position: {low: [-0.0012, 0.0508, 0.0880], high: [0.0012, 0.0532, 0.0930]}
+    sample: {low: [-0.0005, 0.0515, 0.0902], high: [0.0005, 0.0525, 0.0908]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_29:
+    meaning: a slot of layer 3, (0.052, 0.052) m from the marker, across it
+    position: {low: [0.0508, 0.0508, 0.0880], high: [0.0532, 0.0532, 0.0930]}
+    sample: {low: [0.0515, 0.0515, 0.0902], high: [0.0525, 0.0525, 0.0908]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_30:
+    meaning: a slot of layer 4, (0.000, 0.000) m from the marker, along it
+    position: {low: [-0.0012, -0.0012, 0.1180], high: [0.0012, 0.0012, 0.1230]}
+    sample: {low: [-0.0005, -0.0005, 0.1202], high: [0.0005, 0.0005, 0.1208]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_31:
+    meaning: a slot of layer 4, (0.000, 0.052) m from the marker, along it
+    position: {low: [-0.0012, 0.0508, 0.1180], high: [0.0012, 0.0532, 0.1230]}
+    sample: {low: [-0.0005, 0.0515, 0.1202], high: [0.0005, 0.0525, 0.1208]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_32:
+    meaning: a slot of layer 4, (0.000, 0.104) m from the marker, along it
+    position: {low: [-0.0012, 0.1028, 0.1180], high: [0.0012, 0.1052, 0.1230]}
+    sample: {low: [-0.0005, 0.1035, 0.1202], high: [0.0005, 0.1045, 0.1208]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_33:
+    meaning: a slot of layer 5, (0.000, 0.000) m from the marker, across it
+    position: {low: [-0.0012, -0.0012, 0.1480], high: [0.0012, 0.0012, 0.1530]}
+    sample: {low: [-0.0005, -0.0005, 0.1502], high: [0.0005, 0.0005, 0.1508]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_34:
+    meaning: a slot of layer 5, (-0.052, 0.052) m from the marker, across it
+    position: {low: [-0.0532, 0.0508, 0.1480], high: [-0.0508, 0.0532, 0.1530]}
+    sample: {low: [-0.0525, 0.0515, 0.1502], high: [-0.0515, 0.0525, 0.1508]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_35:
+    meaning: a slot of layer 5, (0.000, 0.052) m from the marker, across it
+    position: {low: [-0.0012, 0.0508, 0.1480], high: [0.0012, 0.0532, 0.1530]}
+    sample: {low: [-0.0005, 0.0515, 0.1502], high: [0.0005, 0.0525, 0.1508]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_36:
+    meaning: a slot of layer 5, (0.052, 0.052) m from the marker, across it
+    position: {low: [0.0508, 0.0508, 0.1480], high: [0.0532, 0.0532, 0.1530]}
+    sample: {low: [0.0515, 0.0515, 0.1502], high: [0.0525, 0.0525, 0.1508]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_37:
+    meaning: a slot of layer 6, (0.000, 0.000) m from the marker, along it
+    position: {low: [-0.0012, -0.0012, 0.1780], high: [0.0012, 0.0012, 0.1830]}
+    sample: {low: [-0.0005, -0.0005, 0.1802], high: [0.0005, 0.0005, 0.1808]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_38:
+    meaning: a slot of layer 6, (0.000, 0.052) m from the marker, along it
+    position: {low: [-0.0012, 0.0508, 0.1780], high: [0.0012, 0.0532, 0.1830]}
+    sample: {low: [-0.0005, 0.0515, 0.1802], high: [0.0005, 0.0525, 0.1808]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_39:
+    meaning: a slot of layer 6, (0.000, 0.104) m from the marker, along it
+    position: {low: [-0.0012, 0.1028, 0.1780], high: [0.0012, 0.1052, 0.1830]}
+    sample: {low: [-0.0005, 0.1035, 0.1802], high: [0.0005, 0.1045, 0.1808]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  loc_block_40:
+    meaning: a slot of layer 7, (-0.052, 0.052) m from the marker, across it
+    position: {low: [-0.0532, 0.0508, 0.2080], high: [-0.0508, 0.0532, 0.2130]}
+    sample: {low: [-0.0525, 0.0515, 0.2102], high: [-0.0515, 0.0525, 0.2108]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_41:
+    meaning: a slot of layer 7, (0.000, 0.052) m from the marker, across it
+    position: {low: [-0.0012, 0.0508, 0.2080], high: [0.0012, 0.0532, 0.2130]}
+    sample: {low: [-0.0005, 0.0515, 0.2102], high: [0.0005, 0.0525, 0.2108]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_42:
+    meaning: a slot of layer 7, (0.052, 0.052) m from the marker, across it
+    position: {low: [0.0508, 0.0508, 0.2080], high: [0.0532, 0.0532, 0.2130]}
+    sample: {low: [0.0515, 0.0515, 0.2102], high: [0.0525, 0.0525, 0.2108]}
+    orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
