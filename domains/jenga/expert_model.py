@@ -21,8 +21,8 @@ Hand-typing some forty slots and what lies above each would invite typos, so thi
 from :mod:`structures` and prints both files; ``tests/test_expert.py`` checks the committed
 files are its output (``python -m lamp_pddl.domains.jenga.expert_model`` rewrites them). Blocks
 on end (arches, stonehenge, the arch on a tower) are not modelled: of such a goal the vocabulary
-expresses only the first block, at the marker (which stands on end with it), so the plan lays
-that block flat there and refinement fails within seconds.
+expresses only the first block, at the marker (which stands on end with it), so the goal
+transcription reports the others as goals the model cannot say (``GoalTranscriptionError``).
 """
 from __future__ import annotations
 
@@ -108,13 +108,21 @@ def _box(centre: tuple[float, float, float], half: tuple[float, float, float]) -
     return f"{{low: [{lo}], high: [{hi}]}}"
 
 
+LAYER_RISE = 0.0008
+"""Each layer is sampled this much higher than the nominal slot, on top of the table's 0.2-0.8 mm
+gap: a block is laid relative to the marker, not to the blocks under it, and with a fixed gap a
+block laid 0.8 mm up left the one above it 0.6 mm inside it (every candidate over the middle of
+a tower layer was then "inside" the block below, and none was tried)."""
+
+
 def _slot_region(k: int, s: Slot) -> str:
     way = "across" if s.across else "along"
     layer = round(s.z / st.BH)
+    rise = layer * LAYER_RISE
     return (f"  loc_block_{k}:\n"
             f"    meaning: a slot of layer {layer}, ({s.x:.3f}, {s.y:.3f}) m from the marker, {way} it\n"
-            f"    position: {_box((s.x, s.y, s.z + 0.0005), (0.0012, 0.0012, 0.0025))}\n"
-            f"    sample: {_box((s.x, s.y, s.z + 0.0005), (0.0005, 0.0005, 0.0003))}\n"
+            f"    position: {_box((s.x, s.y, s.z + 0.0005 + rise / 2), (0.0012, 0.0012, 0.0025 + rise / 2))}\n"
+            f"    sample: {_box((s.x, s.y, s.z + 0.0005 + rise), (0.0005, 0.0005, 0.0003))}\n"
             f"    orientation: {QUARTER if s.across else IDENTITY}\n"
             f"    tolerance: 0.05\n")
 
@@ -128,8 +136,9 @@ YAML_HEAD = """\
 # length, y width, z height); the table 0.565 x 0.92, its top 0.46 above the floor and 0.23 above
 # its centre; the base frame lies on the floor. The goal marker sits at the structure's first
 # slot and has no symmetry; loc_block_k are the block poses of the flat test structures relative
-# to it (1 mm apart or more: boxes +-1.2 mm, samples +-0.5 mm, 0.2-0.8 mm above the support; the
-# validator accepts gaps up to 4 mm and the task 1 cm).
+# to it (1 mm apart or more: boxes +-1.2 mm, samples +-0.5 mm, 0.2-0.8 mm above the table and
+# 0.8 mm more per layer, so that no block is laid into the one below it; the validator accepts
+# gaps up to 4 mm and the task 1 cm).
 # Grasp (domains/jenga.palm_grasp with a = pi / 2): the palm over the block's top face, the tool
 # point 0.0245 m above the block's centre, the fingers (tool z) across the block, within 1 cm of
 # its middle. So the base parks with the block across its heading, 0.52-0.78 m ahead (the demos:

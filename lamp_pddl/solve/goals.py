@@ -16,7 +16,8 @@
 Robot parts appear in goals only to say the robot has let go: every goal object must be in
 the ``_0`` relation with every gripper (released and left, as at the end of every successful
 demonstration); a geometric goal is met by objects at rest, not by objects still in hand. A
-goal with nothing the vocabulary can express raises :class:`GoalTranscriptionError`.
+goal with nothing the vocabulary can express, or with an object no relation of it names, raises
+:class:`GoalTranscriptionError`.
 """
 from __future__ import annotations
 
@@ -103,6 +104,12 @@ def _transcribe(view: TaskView, task: Task, links: dict[str, Pose], rng: np.rand
         atoms = _region_atoms(view, state, links, objs)
         if not atoms:
             raise GoalTranscriptionError("no learned relation holds in the goal configuration")
+        # an object no relation names could end anywhere: the plan would build the rest and
+        # refinement would spend the time limit on a goal it cannot meet
+        unsaid = sorted(objs - {a for _, args in atoms for a in args}, key=natural_key)
+        if unsaid:
+            raise GoalTranscriptionError(f"no relation of the model holds for {', '.join(unsaid)} in the goal "
+                                         "configuration (the model cannot say where they go)")
         return atoms
     if isinstance(goal, RegionGoal):
         return _transcribe_regions(view, task, goal, rng, n_samples)

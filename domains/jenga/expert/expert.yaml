@@ -6,8 +6,9 @@
 # length, y width, z height); the table 0.565 x 0.92, its top 0.46 above the floor and 0.23 above
 # its centre; the base frame lies on the floor. The goal marker sits at the structure's first
 # slot and has no symmetry; loc_block_k are the block poses of the flat test structures relative
-# to it (1 mm apart or more: boxes +-1.2 mm, samples +-0.5 mm, 0.2-0.8 mm above the support; the
-# validator accepts gaps up to 4 mm and the task 1 cm).
+# to it (1 mm apart or more: boxes +-1.2 mm, samples +-0.5 mm, 0.2-0.8 mm above the table and
+# 0.8 mm more per layer, so that no block is laid into the one below it; the validator accepts
+# gaps up to 4 mm and the task 1 cm).
 # Grasp (domains/jenga.palm_grasp with a = pi / 2): the palm over the block's top face, the tool
 # point 0.0245 m above the block's centre, the fingers (tool z) across the block, within 1 cm of
 # its middle. So the base parks with the block across its heading, 0.52-0.78 m ahead (the demos:
@@ -112,211 +113,211 @@ relations:
     tolerance: 0.05
   loc_block_8:
     meaning: a slot of layer 1, (0.000, 0.000) m from the marker, along it
-    position: {low: [-0.0012, -0.0012, 0.0280], high: [0.0012, 0.0012, 0.0330]}
-    sample: {low: [-0.0005, -0.0005, 0.0302], high: [0.0005, 0.0005, 0.0308]}
+    position: {low: [-0.0012, -0.0012, 0.0280], high: [0.0012, 0.0012, 0.0338]}
+    sample: {low: [-0.0005, -0.0005, 0.0310], high: [0.0005, 0.0005, 0.0316]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_9:
     meaning: a slot of layer 1, (0.000, 0.000) m from the marker, across it
-    position: {low: [-0.0012, -0.0012, 0.0280], high: [0.0012, 0.0012, 0.0330]}
-    sample: {low: [-0.0005, -0.0005, 0.0302], high: [0.0005, 0.0005, 0.0308]}
+    position: {low: [-0.0012, -0.0012, 0.0280], high: [0.0012, 0.0012, 0.0338]}
+    sample: {low: [-0.0005, -0.0005, 0.0310], high: [0.0005, 0.0005, 0.0316]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_10:
     meaning: a slot of layer 1, (0.077, 0.000) m from the marker, along it
-    position: {low: [0.0758, -0.0012, 0.0280], high: [0.0782, 0.0012, 0.0330]}
-    sample: {low: [0.0765, -0.0005, 0.0302], high: [0.0775, 0.0005, 0.0308]}
+    position: {low: [0.0758, -0.0012, 0.0280], high: [0.0782, 0.0012, 0.0338]}
+    sample: {low: [0.0765, -0.0005, 0.0310], high: [0.0775, 0.0005, 0.0316]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_11:
     meaning: a slot of layer 1, (0.154, 0.000) m from the marker, along it
-    position: {low: [0.1528, -0.0012, 0.0280], high: [0.1552, 0.0012, 0.0330]}
-    sample: {low: [0.1535, -0.0005, 0.0302], high: [0.1545, 0.0005, 0.0308]}
+    position: {low: [0.1528, -0.0012, 0.0280], high: [0.1552, 0.0012, 0.0338]}
+    sample: {low: [0.1535, -0.0005, 0.0310], high: [0.1545, 0.0005, 0.0316]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_12:
     meaning: a slot of layer 1, (0.231, 0.000) m from the marker, along it
-    position: {low: [0.2298, -0.0012, 0.0280], high: [0.2322, 0.0012, 0.0330]}
-    sample: {low: [0.2305, -0.0005, 0.0302], high: [0.2315, 0.0005, 0.0308]}
+    position: {low: [0.2298, -0.0012, 0.0280], high: [0.2322, 0.0012, 0.0338]}
+    sample: {low: [0.2305, -0.0005, 0.0310], high: [0.2315, 0.0005, 0.0316]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_13:
     meaning: a slot of layer 1, (0.308, 0.000) m from the marker, along it
-    position: {low: [0.3068, -0.0012, 0.0280], high: [0.3092, 0.0012, 0.0330]}
-    sample: {low: [0.3075, -0.0005, 0.0302], high: [0.3085, 0.0005, 0.0308]}
+    position: {low: [0.3068, -0.0012, 0.0280], high: [0.3092, 0.0012, 0.0338]}
+    sample: {low: [0.3075, -0.0005, 0.0310], high: [0.3085, 0.0005, 0.0316]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_14:
     meaning: a slot of layer 1, (0.000, 0.028) m from the marker, along it
-    position: {low: [-0.0012, 0.0263, 0.0280], high: [0.0012, 0.0287, 0.0330]}
-    sample: {low: [-0.0005, 0.0270, 0.0302], high: [0.0005, 0.0280, 0.0308]}
+    position: {low: [-0.0012, 0.0263, 0.0280], high: [0.0012, 0.0287, 0.0338]}
+    sample: {low: [-0.0005, 0.0270, 0.0310], high: [0.0005, 0.0280, 0.0316]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_15:
     meaning: a slot of layer 1, (-0.052, 0.052) m from the marker, across it
-    position: {low: [-0.0532, 0.0508, 0.0280], high: [-0.0508, 0.0532, 0.0330]}
-    sample: {low: [-0.0525, 0.0515, 0.0302], high: [-0.0515, 0.0525, 0.0308]}
+    position: {low: [-0.0532, 0.0508, 0.0280], high: [-0.0508, 0.0532, 0.0338]}
+    sample: {low: [-0.0525, 0.0515, 0.0310], high: [-0.0515, 0.0525, 0.0316]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_16:
     meaning: a slot of layer 1, (0.000, 0.052) m from the marker, across it
-    position: {low: [-0.0012, 0.0508, 0.0280], high: [0.0012, 0.0532, 0.0330]}
-    sample: {low: [-0.0005, 0.0515, 0.0302], high: [0.0005, 0.0525, 0.0308]}
+    position: {low: [-0.0012, 0.0508, 0.0280], high: [0.0012, 0.0532, 0.0338]}
+    sample: {low: [-0.0005, 0.0515, 0.0310], high: [0.0005, 0.0525, 0.0316]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_17:
     meaning: a slot of layer 1, (0.052, 0.052) m from the marker, across it
-    position: {low: [0.0508, 0.0508, 0.0280], high: [0.0532, 0.0532, 0.0330]}
-    sample: {low: [0.0515, 0.0515, 0.0302], high: [0.0525, 0.0525, 0.0308]}
+    position: {low: [0.0508, 0.0508, 0.0280], high: [0.0532, 0.0532, 0.0338]}
+    sample: {low: [0.0515, 0.0515, 0.0310], high: [0.0525, 0.0525, 0.0316]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_18:
     meaning: a slot of layer 1, (0.000, 0.083) m from the marker, along it
-    position: {low: [-0.0012, 0.0813, 0.0280], high: [0.0012, 0.0837, 0.0330]}
-    sample: {low: [-0.0005, 0.0820, 0.0302], high: [0.0005, 0.0830, 0.0308]}
+    position: {low: [-0.0012, 0.0813, 0.0280], high: [0.0012, 0.0837, 0.0338]}
+    sample: {low: [-0.0005, 0.0820, 0.0310], high: [0.0005, 0.0830, 0.0316]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_19:
     meaning: a slot of layer 2, (0.000, 0.000) m from the marker, along it
-    position: {low: [-0.0012, -0.0012, 0.0580], high: [0.0012, 0.0012, 0.0630]}
-    sample: {low: [-0.0005, -0.0005, 0.0602], high: [0.0005, 0.0005, 0.0608]}
+    position: {low: [-0.0012, -0.0012, 0.0580], high: [0.0012, 0.0012, 0.0646]}
+    sample: {low: [-0.0005, -0.0005, 0.0618], high: [0.0005, 0.0005, 0.0624]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_20:
     meaning: a slot of layer 2, (0.154, 0.000) m from the marker, along it
-    position: {low: [0.1528, -0.0012, 0.0580], high: [0.1552, 0.0012, 0.0630]}
-    sample: {low: [0.1535, -0.0005, 0.0602], high: [0.1545, 0.0005, 0.0608]}
+    position: {low: [0.1528, -0.0012, 0.0580], high: [0.1552, 0.0012, 0.0646]}
+    sample: {low: [0.1535, -0.0005, 0.0618], high: [0.1545, 0.0005, 0.0624]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_21:
     meaning: a slot of layer 2, (0.308, 0.000) m from the marker, along it
-    position: {low: [0.3068, -0.0012, 0.0580], high: [0.3092, 0.0012, 0.0630]}
-    sample: {low: [0.3075, -0.0005, 0.0602], high: [0.3085, 0.0005, 0.0608]}
+    position: {low: [0.3068, -0.0012, 0.0580], high: [0.3092, 0.0012, 0.0646]}
+    sample: {low: [0.3075, -0.0005, 0.0618], high: [0.3085, 0.0005, 0.0624]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_22:
     meaning: a slot of layer 2, (0.000, 0.052) m from the marker, along it
-    position: {low: [-0.0012, 0.0508, 0.0580], high: [0.0012, 0.0532, 0.0630]}
-    sample: {low: [-0.0005, 0.0515, 0.0602], high: [0.0005, 0.0525, 0.0608]}
+    position: {low: [-0.0012, 0.0508, 0.0580], high: [0.0012, 0.0532, 0.0646]}
+    sample: {low: [-0.0005, 0.0515, 0.0618], high: [0.0005, 0.0525, 0.0624]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_23:
     meaning: a slot of layer 2, (0.000, 0.055) m from the marker, along it
-    position: {low: [-0.0012, 0.0538, 0.0580], high: [0.0012, 0.0562, 0.0630]}
-    sample: {low: [-0.0005, 0.0545, 0.0602], high: [0.0005, 0.0555, 0.0608]}
+    position: {low: [-0.0012, 0.0538, 0.0580], high: [0.0012, 0.0562, 0.0646]}
+    sample: {low: [-0.0005, 0.0545, 0.0618], high: [0.0005, 0.0555, 0.0624]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_24:
     meaning: a slot of layer 2, (0.000, 0.104) m from the marker, along it
-    position: {low: [-0.0012, 0.1028, 0.0580], high: [0.0012, 0.1052, 0.0630]}
-    sample: {low: [-0.0005, 0.1035, 0.0602], high: [0.0005, 0.1045, 0.0608]}
+    position: {low: [-0.0012, 0.1028, 0.0580], high: [0.0012, 0.1052, 0.0646]}
+    sample: {low: [-0.0005, 0.1035, 0.0618], high: [0.0005, 0.1045, 0.0624]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_25:
     meaning: a slot of layer 3, (0.000, 0.000) m from the marker, along it
-    position: {low: [-0.0012, -0.0012, 0.0880], high: [0.0012, 0.0012, 0.0930]}
-    sample: {low: [-0.0005, -0.0005, 0.0902], high: [0.0005, 0.0005, 0.0908]}
+    position: {low: [-0.0012, -0.0012, 0.0880], high: [0.0012, 0.0012, 0.0954]}
+    sample: {low: [-0.0005, -0.0005, 0.0926], high: [0.0005, 0.0005, 0.0932]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_26:
     meaning: a slot of layer 3, (0.000, 0.000) m from the marker, across it
-    position: {low: [-0.0012, -0.0012, 0.0880], high: [0.0012, 0.0012, 0.0930]}
-    sample: {low: [-0.0005, -0.0005, 0.0902], high: [0.0005, 0.0005, 0.0908]}
+    position: {low: [-0.0012, -0.0012, 0.0880], high: [0.0012, 0.0012, 0.0954]}
+    sample: {low: [-0.0005, -0.0005, 0.0926], high: [0.0005, 0.0005, 0.0932]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_27:
     meaning: a slot of layer 3, (-0.052, 0.052) m from the marker, across it
-    position: {low: [-0.0532, 0.0508, 0.0880], high: [-0.0508, 0.0532, 0.0930]}
-    sample: {low: [-0.0525, 0.0515, 0.0902], high: [-0.0515, 0.0525, 0.0908]}
+    position: {low: [-0.0532, 0.0508, 0.0880], high: [-0.0508, 0.0532, 0.0954]}
+    sample: {low: [-0.0525, 0.0515, 0.0926], high: [-0.0515, 0.0525, 0.0932]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_28:
     meaning: a slot of layer 3, (0.000, 0.052) m from the marker, across it
-    position: {low: [-0.0012, 0.0508, 0.0880], high: [0.0012, 0.0532, 0.0930]}
-    sample: {low: [-0.0005, 0.0515, 0.0902], high: [0.0005, 0.0525, 0.0908]}
+    position: {low: [-0.0012, 0.0508, 0.0880], high: [0.0012, 0.0532, 0.0954]}
+    sample: {low: [-0.0005, 0.0515, 0.0926], high: [0.0005, 0.0525, 0.0932]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_29:
     meaning: a slot of layer 3, (0.052, 0.052) m from the marker, across it
-    position: {low: [0.0508, 0.0508, 0.0880], high: [0.0532, 0.0532, 0.0930]}
-    sample: {low: [0.0515, 0.0515, 0.0902], high: [0.0525, 0.0525, 0.0908]}
+    position: {low: [0.0508, 0.0508, 0.0880], high: [0.0532, 0.0532, 0.0954]}
+    sample: {low: [0.0515, 0.0515, 0.0926], high: [0.0525, 0.0525, 0.0932]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_30:
     meaning: a slot of layer 4, (0.000, 0.000) m from the marker, along it
-    position: {low: [-0.0012, -0.0012, 0.1180], high: [0.0012, 0.0012, 0.1230]}
-    sample: {low: [-0.0005, -0.0005, 0.1202], high: [0.0005, 0.0005, 0.1208]}
+    position: {low: [-0.0012, -0.0012, 0.1180], high: [0.0012, 0.0012, 0.1262]}
+    sample: {low: [-0.0005, -0.0005, 0.1234], high: [0.0005, 0.0005, 0.1240]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_31:
     meaning: a slot of layer 4, (0.000, 0.052) m from the marker, along it
-    position: {low: [-0.0012, 0.0508, 0.1180], high: [0.0012, 0.0532, 0.1230]}
-    sample: {low: [-0.0005, 0.0515, 0.1202], high: [0.0005, 0.0525, 0.1208]}
+    position: {low: [-0.0012, 0.0508, 0.1180], high: [0.0012, 0.0532, 0.1262]}
+    sample: {low: [-0.0005, 0.0515, 0.1234], high: [0.0005, 0.0525, 0.1240]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_32:
     meaning: a slot of layer 4, (0.000, 0.104) m from the marker, along it
-    position: {low: [-0.0012, 0.1028, 0.1180], high: [0.0012, 0.1052, 0.1230]}
-    sample: {low: [-0.0005, 0.1035, 0.1202], high: [0.0005, 0.1045, 0.1208]}
+    position: {low: [-0.0012, 0.1028, 0.1180], high: [0.0012, 0.1052, 0.1262]}
+    sample: {low: [-0.0005, 0.1035, 0.1234], high: [0.0005, 0.1045, 0.1240]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_33:
     meaning: a slot of layer 5, (0.000, 0.000) m from the marker, across it
-    position: {low: [-0.0012, -0.0012, 0.1480], high: [0.0012, 0.0012, 0.1530]}
-    sample: {low: [-0.0005, -0.0005, 0.1502], high: [0.0005, 0.0005, 0.1508]}
+    position: {low: [-0.0012, -0.0012, 0.1480], high: [0.0012, 0.0012, 0.1570]}
+    sample: {low: [-0.0005, -0.0005, 0.1542], high: [0.0005, 0.0005, 0.1548]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_34:
     meaning: a slot of layer 5, (-0.052, 0.052) m from the marker, across it
-    position: {low: [-0.0532, 0.0508, 0.1480], high: [-0.0508, 0.0532, 0.1530]}
-    sample: {low: [-0.0525, 0.0515, 0.1502], high: [-0.0515, 0.0525, 0.1508]}
+    position: {low: [-0.0532, 0.0508, 0.1480], high: [-0.0508, 0.0532, 0.1570]}
+    sample: {low: [-0.0525, 0.0515, 0.1542], high: [-0.0515, 0.0525, 0.1548]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_35:
     meaning: a slot of layer 5, (0.000, 0.052) m from the marker, across it
-    position: {low: [-0.0012, 0.0508, 0.1480], high: [0.0012, 0.0532, 0.1530]}
-    sample: {low: [-0.0005, 0.0515, 0.1502], high: [0.0005, 0.0525, 0.1508]}
+    position: {low: [-0.0012, 0.0508, 0.1480], high: [0.0012, 0.0532, 0.1570]}
+    sample: {low: [-0.0005, 0.0515, 0.1542], high: [0.0005, 0.0525, 0.1548]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_36:
     meaning: a slot of layer 5, (0.052, 0.052) m from the marker, across it
-    position: {low: [0.0508, 0.0508, 0.1480], high: [0.0532, 0.0532, 0.1530]}
-    sample: {low: [0.0515, 0.0515, 0.1502], high: [0.0525, 0.0525, 0.1508]}
+    position: {low: [0.0508, 0.0508, 0.1480], high: [0.0532, 0.0532, 0.1570]}
+    sample: {low: [0.0515, 0.0515, 0.1542], high: [0.0525, 0.0525, 0.1548]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_37:
     meaning: a slot of layer 6, (0.000, 0.000) m from the marker, along it
-    position: {low: [-0.0012, -0.0012, 0.1780], high: [0.0012, 0.0012, 0.1830]}
-    sample: {low: [-0.0005, -0.0005, 0.1802], high: [0.0005, 0.0005, 0.1808]}
+    position: {low: [-0.0012, -0.0012, 0.1780], high: [0.0012, 0.0012, 0.1878]}
+    sample: {low: [-0.0005, -0.0005, 0.1850], high: [0.0005, 0.0005, 0.1856]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_38:
     meaning: a slot of layer 6, (0.000, 0.052) m from the marker, along it
-    position: {low: [-0.0012, 0.0508, 0.1780], high: [0.0012, 0.0532, 0.1830]}
-    sample: {low: [-0.0005, 0.0515, 0.1802], high: [0.0005, 0.0525, 0.1808]}
+    position: {low: [-0.0012, 0.0508, 0.1780], high: [0.0012, 0.0532, 0.1878]}
+    sample: {low: [-0.0005, 0.0515, 0.1850], high: [0.0005, 0.0525, 0.1856]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_39:
     meaning: a slot of layer 6, (0.000, 0.104) m from the marker, along it
-    position: {low: [-0.0012, 0.1028, 0.1780], high: [0.0012, 0.1052, 0.1830]}
-    sample: {low: [-0.0005, 0.1035, 0.1802], high: [0.0005, 0.1045, 0.1808]}
+    position: {low: [-0.0012, 0.1028, 0.1780], high: [0.0012, 0.1052, 0.1878]}
+    sample: {low: [-0.0005, 0.1035, 0.1850], high: [0.0005, 0.1045, 0.1856]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   loc_block_40:
     meaning: a slot of layer 7, (-0.052, 0.052) m from the marker, across it
-    position: {low: [-0.0532, 0.0508, 0.2080], high: [-0.0508, 0.0532, 0.2130]}
-    sample: {low: [-0.0525, 0.0515, 0.2102], high: [-0.0515, 0.0525, 0.2108]}
+    position: {low: [-0.0532, 0.0508, 0.2080], high: [-0.0508, 0.0532, 0.2186]}
+    sample: {low: [-0.0525, 0.0515, 0.2158], high: [-0.0515, 0.0525, 0.2164]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_41:
     meaning: a slot of layer 7, (0.000, 0.052) m from the marker, across it
-    position: {low: [-0.0012, 0.0508, 0.2080], high: [0.0012, 0.0532, 0.2130]}
-    sample: {low: [-0.0005, 0.0515, 0.2102], high: [0.0005, 0.0525, 0.2108]}
+    position: {low: [-0.0012, 0.0508, 0.2080], high: [0.0012, 0.0532, 0.2186]}
+    sample: {low: [-0.0005, 0.0515, 0.2158], high: [0.0005, 0.0525, 0.2164]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
   loc_block_42:
     meaning: a slot of layer 7, (0.052, 0.052) m from the marker, across it
-    position: {low: [0.0508, 0.0508, 0.2080], high: [0.0532, 0.0532, 0.2130]}
-    sample: {low: [0.0515, 0.0515, 0.2102], high: [0.0525, 0.0525, 0.2108]}
+    position: {low: [0.0508, 0.0508, 0.2080], high: [0.0532, 0.0532, 0.2186]}
+    sample: {low: [0.0515, 0.0515, 0.2158], high: [0.0525, 0.0525, 0.2164]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.05
