@@ -51,12 +51,8 @@ class Slot:
     x: float
     across: bool
 
-    @property
-    def yaw(self) -> float:
-        return np.pi / 2 if self.across else 0.0
-
     def footprint(self) -> tuple[float, float, float, float]:
-        """x and y half extents of the block in the marker frame, about (x, y)."""
+        """The block's x and y extents in the marker frame: (x low, x high, y low, y high)."""
         hx, hy = (st.BW / 2, st.BL / 2) if self.across else (st.BL / 2, st.BW / 2)
         return self.x - hx, self.x + hx, self.y - hy, self.y + hy
 
@@ -97,9 +93,6 @@ def model_slots() -> tuple[list[Slot], dict[Slot, list[Slot]]]:
 
 QUARTER = "[0.0, 0.0, 0.70710678, 0.70710678]"
 IDENTITY = "[0.0, 0.0, 0.0, 1.0]"
-GRASP = "[0.70710678, 0.0, 0.0, 0.70710678]"
-"""The block in the hand's frame at the palm grasp: palm (tool y) down on its top face, fingers
-(tool z) across it (``domains.jenga.palm_grasp`` with a = pi / 2)."""
 
 
 def _box(centre: tuple[float, float, float], half: tuple[float, float, float]) -> str:

@@ -396,4 +396,4 @@ class GroundOperator:
         return self.pddl()
 
 
-from lamp_pddl.pddl.domain import Domain, Problem  # noqa: E402  (re-exported: the model's top level)
+from lamp_pddl.pddl.domain import Domain, Problem  # noqa: E402, F401  (re-exported: the model's top level)

@@ -15,7 +15,7 @@ from lamp_pddl.errors import IKFailure
 from lamp_pddl.registry import create_backend
 from lamp_pddl.support import check_support
 from lamp_pddl.task import RegionGoal, Task, goal_satisfied
-from lamp_pddl.validate import validate_dataset, validate_trajectory
+from lamp_pddl.validate import validate_dataset
 
 DOMAIN = get_domain("cafe")
 GRASP = Grasp.for_cylinder(DOMAIN.training_scene().body("can1").shape, "side")

@@ -16,7 +16,7 @@ from lamp_pddl.registry import create_backend
 from lamp_pddl.support import check_support
 from lamp_pddl.shapes import Marker
 from lamp_pddl.task import PoseGoal, Task, goal_satisfied, physical_objects
-from lamp_pddl.validate import validate_dataset, validate_trajectory
+from lamp_pddl.validate import validate_dataset
 
 DOMAIN = get_domain("dinner")
 
