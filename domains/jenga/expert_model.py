@@ -146,7 +146,7 @@ relations:
   base_block_1:
     meaning: a block lying flat on the table in reach in front of the base, across the base's heading
     position: {low: [0.50, -0.08, 0.46], high: [0.80, 0.08, 0.50]}
-    sample: {low: [0.52, -0.03, 0.475], high: [0.78, 0.03, 0.475]}
+    sample: {low: [0.55, -0.03, 0.475], high: [0.65, 0.03, 0.475]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
     tolerance: 0.15
   base_loc_1:
