@@ -44,10 +44,8 @@ def test_packing_expert_loads_as_a_model_with_its_hand_written_actions():
 def test_expert_classifiers_abstract_a_packing_scene():
     model = load_expert(expert_dir("packing"))
     task = PACKING.test_task(3, 0)
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    init = view.abstract(task.initial, b.forward_kinematics(np.array(task.initial.joints)))
+    view, links = _view_of(model, task)
+    init = view.abstract(task.initial, links)
     for can in ("can1", "can2", "can3"):
         assert ("table_can_1", ("table", can)) in init
         assert ("box_can_0", ("box1", can)) in init
@@ -66,6 +64,13 @@ def test_box_region_samples_are_members_and_outside_poses_are_not():
     tilted = x.copy()
     tilted[:, 3:] = [0.0, np.sin(0.3), np.cos(0.3)]
     assert np.all(box.score(far) < 0) and np.all(box.score(tilted) < 0)
+
+
+def _view_of(model, task) -> tuple[TaskView, dict]:
+    """The task through the model on a real backend: its view and the robot's links at the start."""
+    b = create_backend()
+    b.load(task.scene)
+    return TaskView.create(model, task.scene, b.link_frames, b.grippers), b.forward_kinematics(np.array(task.initial.joints))
 
 
 def _copy(tmp_path) -> Path:
@@ -92,11 +97,8 @@ def test_an_expert_domain_may_use_holding_relations_over_a_gripper_pair(tmp_path
     model = load_expert(d)
     assert model.holding_pairs == (("gripper", "can"),)
     task = get_domain("packing").test_task(1, 0)
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    view, links = _view_of(model, task)
     state = task.initial
-    links = b.forward_kinematics(np.array(state.joints))
     assert not any(p == "holding_gripper_can" for p, _ in view.abstract(state, links))
     held = type(state)(state.poses, state.joints, {"gripper": "can1"})
     assert ("holding_gripper_can", ("gripper", "can1")) in view.abstract(held, links)
@@ -247,10 +249,7 @@ def test_any_turn_of_a_box_that_equals_itself_turned_over_compares_only_its_vert
 def test_keva_expert_abstracts_a_pi_and_names_its_legs_by_the_marker():
     model = load_any_model("expert:keva")
     task = get_domain("keva").test_task("single_pi_3")
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    links = b.forward_kinematics(np.array(task.initial.joints))
+    view, links = _view_of(model, task)
     init = view.abstract(task.initial, links)
     assert {("table_plank_1", ("table", f"plank{i}")) for i in (1, 2, 3)} <= init
     assert {(f"free_gripper_plank_{k}", ("gripper",)) for k in (1, 2, 3, 4)} <= init
@@ -308,10 +307,7 @@ def test_jenga_expert_names_each_block_by_its_slot_and_knows_which_slots_are_emp
 
     model = load_any_model("expert:jenga")
     task = get_domain("jenga").test_task("jenga_tower_6")
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
-    links = b.forward_kinematics(np.array(task.initial.joints))
+    view, links = _view_of(model, task)
     init = view.abstract(task.initial, links)
     n = len(model.regions[("loc", "block")])
     assert {(f"free_loc_block_{k}", ("goal1",)) for k in range(1, n + 1)} <= init

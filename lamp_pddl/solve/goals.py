@@ -61,15 +61,16 @@ def goal_configuration(task: Task) -> tuple[WorldState, set[str]]:
     poses = dict(task.initial.poses)
     if isinstance(goal, StructureGoal):
         by_type: dict[str, list[str]] = {}
-        for m in task.scene.movable:
+        for m in sorted(task.scene.movable, key=lambda m: natural_key(m.name)):
             by_type.setdefault(m.type, []).append(m.name)
+        queues = {t: iter(names) for t, names in by_type.items()}  # each type's objects, in order
         used: set[str] = set()
         for t, world in goal.world_slots():
-            free = [n for n in sorted(by_type.get(t, []), key=natural_key) if n not in used]
-            if not free:
+            name = next(queues.get(t, iter(())), None)
+            if name is None:
                 raise GoalTranscriptionError(f"the structure needs more objects of type {t!r} than the scene has")
-            used.add(free[0])
-            poses[free[0]] = world
+            used.add(name)
+            poses[name] = world
         return WorldState(poses, task.initial.joints, {g: None for g in task.initial.held}), used
     if isinstance(goal, PoseGoal):
         for name, pose in goal.targets:
