@@ -1,9 +1,12 @@
-"""Abstraction of candidate states: one at a time against one batched classifier pass.
+"""Abstraction of candidate states: one at a time, one batched classifier pass, remembered rows.
 
 The refiner checks every candidate target of a step on the abstraction before any motion (a
 Keva cross plank: up to 1152 spins and placements per try). This prints, for a task scene and
 a model, the milliseconds per candidate state of ``TaskView.abstract`` called in a loop and of
-``TaskView.abstract_many`` on the same states, and checks they agree.
+``TaskView.abstract_many`` on the same states, both with no remembered rows, then of
+``abstract_many`` once more with the rows of the first pass remembered
+(``Vocabulary.remember_rows``, as in a solve: candidates repeat the poses of bodies that did
+not move), and checks all three agree.
 
 Run: ``python benchmarks/bench_abstraction.py [--model expert:keva] [--task problems/keva/twin_stacked_pi_30.yaml]
 [--sizes 1,8,128,1152] [--reps 3]``
@@ -37,7 +40,7 @@ def main() -> None:
     rng = np.random.default_rng(0)
     movable = sorted(task.initial.poses)
     print(f"{args.task}: {len(view.objects)} learner objects, {len(view.vocabulary.pairs)} pair tables")
-    print(f"{'states':>7} {'loop ms/state':>14} {'batch ms/state':>15} {'speed-up':>9}")
+    print(f"{'states':>7} {'loop ms/state':>14} {'batch ms/state':>15} {'speed-up':>9} {'remembered ms/state':>20}")
     for n in (int(x) for x in args.sizes.split(",")):
         states = []
         for k in range(n):
@@ -46,17 +49,22 @@ def main() -> None:
             p = poses[name]
             poses[name] = Pose(tuple(np.asarray(p.position) + rng.normal(0, 0.03, 3)), p.quaternion)
             states.append((WorldState(poses, task.initial.joints, task.initial.held), links))
-        loop, batch = [], []
+        loop, batch, again = [], [], []
         for _ in range(args.reps):
+            view.vocabulary.remember_rows()  # forget every row
             t = time.perf_counter()
             one = [view.abstract(s, lk) for s, lk in states]
             loop.append(time.perf_counter() - t)
+            view.vocabulary.remember_rows()
             t = time.perf_counter()
             many = view.abstract_many(states)
             batch.append(time.perf_counter() - t)
-            assert one == many
-        lt, bt = 1e3 * min(loop) / n, 1e3 * min(batch) / n
-        print(f"{n:>7} {lt:>14.2f} {bt:>15.2f} {lt / bt:>8.1f}x")
+            t = time.perf_counter()
+            remembered = view.abstract_many(states)
+            again.append(time.perf_counter() - t)
+            assert one == many == remembered
+        lt, bt, rt = (1e3 * min(x) / n for x in (loop, batch, again))
+        print(f"{n:>7} {lt:>14.2f} {bt:>15.2f} {lt / bt:>8.1f}x {rt:>20.2f}")
 
 
 if __name__ == "__main__":

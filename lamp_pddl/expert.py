@@ -86,6 +86,31 @@ class BoxRegion:
             return np.minimum(margin, self.tolerance - self._tilt(rot))
         return np.minimum(margin, self.tolerance - _angle(rot, target))
 
+    @staticmethod
+    def score_many(regions: list["BoxRegion"], feats: np.ndarray) -> np.ndarray:
+        """``(rows, regions)``: :meth:`score` of several regions of one pair at once (the Jenga
+        expert has 42 slots about its marker; one call per slot was a third of a solve's
+        classification)."""
+        feats = np.atleast_2d(feats)
+        out = np.empty((len(feats), len(regions)))
+        turned = [k for k, r in enumerate(regions) if r.any_turn and len(r.rotation) == 6]
+        for k in turned:
+            out[:, k] = regions[k].score(feats)
+        plain = [k for k in range(len(regions)) if k not in set(turned)]
+        if plain:
+            low = np.stack([regions[k].low for k in plain])
+            high = np.stack([regions[k].high for k in plain])
+            target = np.stack([regions[k].rotation for k in plain])
+            margin = np.min((high - low) / 2 - np.abs(feats[:, None, :3] - (low + high) / 2), axis=2)
+            rot = feats[:, 3:]
+            if target.shape[1] == 3:
+                angle = _angles(rot, target)
+            else:
+                angle = np.maximum(_angles(rot[:, :3], target[:, :3]), _angles(rot[:, 3:], target[:, 3:]))
+            tolerance = np.array([regions[k].tolerance for k in plain])
+            out[:, plain] = np.minimum(margin, tolerance - angle)
+        return out
+
     def _tilt(self, rot: np.ndarray) -> np.ndarray:
         """Angle between the primary's vertical seen from the secondary and from the region's
         orientation (the third matrix row: unchanged by turns about the primary's z), the
@@ -122,6 +147,13 @@ def _angle(rot: np.ndarray, target: np.ndarray) -> np.ndarray:
     if len(target) == 3:
         return between(rot, target)
     return np.maximum(between(rot[:, :3], target[:3]), between(rot[:, 3:], target[3:]))
+
+
+def _angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``(rows of a, rows of b)`` angles between directions (``_angle``'s ``between`` for many targets)."""
+    a = a / np.maximum(np.linalg.norm(a, axis=1, keepdims=True), 1e-12)
+    b = b / np.linalg.norm(b, axis=1, keepdims=True)
+    return np.arccos(np.clip(a @ b.T, -1.0, 1.0))
 
 
 def is_expert_dir(path: str | Path) -> bool:

@@ -343,3 +343,19 @@ def test_jenga_expert_builds_a_two_layer_tower_and_the_trajectory_validates(tmp_
     assert sum(s.startswith("(place_at_slot_") for s in steps) == 6
     assert sum(s.startswith("(drive_") for s in steps) == 12  # to each block, and to the marker with it
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
+
+
+@pytest.mark.parametrize("domain", ["jenga", "keva", "dinner", "cafe"])
+def test_boxes_scored_together_score_as_each_alone(domain):
+    """Vocabulary scores a pair's boxes in one call (BoxRegion.score_many); the scores must be
+    each box's own, any-turn boxes included, on members and on random poses alike."""
+    model = load_any_model(f"expert:{domain}")
+    rng = np.random.default_rng(0)
+    for types, regions in sorted(model.regions.items()):
+        regions = list(regions)
+        members = np.concatenate([r.sample(20, rng) for r in regions])
+        feats = np.concatenate([members, members + rng.normal(0, 0.05, members.shape)])
+        together = BoxRegion.score_many(regions, feats)
+        alone = np.stack([r.score(feats) for r in regions], axis=1)
+        np.testing.assert_allclose(together, alone, rtol=0, atol=1e-12, err_msg=str(types))
+        assert np.all((together >= 0) == (alone >= 0)), types

@@ -23,6 +23,7 @@ centroid of their samples.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -79,7 +80,13 @@ class Region:
     """Up to 64 member features kept for free-volume tests and plots."""
 
     def log_likelihood(self, feats: np.ndarray) -> np.ndarray:
-        return mixture_logpdf(feats, self.weights, self.means, self.covariances)
+        return mixture_logpdf(feats, self.weights, self.means, self.covariances, self._cholesky)
+
+    @cached_property
+    def _cholesky(self) -> np.ndarray:
+        """The covariances' Cholesky factors, once: a refiner classifies a state per candidate
+        pose, and factoring every region's covariances again was a tenth of that."""
+        return np.linalg.cholesky(self.covariances)
 
     def score(self, feats: np.ndarray) -> np.ndarray:
         """Log-likelihood above the membership threshold (member iff >= 0)."""
@@ -96,11 +103,14 @@ class Region:
         return out
 
 
-def mixture_logpdf(x: np.ndarray, weights: np.ndarray, means: np.ndarray, covs: np.ndarray) -> np.ndarray:
-    """Log density of a full-covariance Gaussian mixture, vectorised over rows of ``x``."""
+def mixture_logpdf(x: np.ndarray, weights: np.ndarray, means: np.ndarray, covs: np.ndarray,
+                   chol: np.ndarray | None = None) -> np.ndarray:
+    """Log density of a full-covariance Gaussian mixture, vectorised over rows of ``x``
+    (``chol``: the covariances' Cholesky factors, if known)."""
     x = np.atleast_2d(x)
     d = x.shape[1]
-    chol = np.linalg.cholesky(covs)
+    if chol is None:
+        chol = np.linalg.cholesky(covs)
     logs = []
     for w, m, L in zip(weights, means, chol):
         z = np.linalg.solve(L, (x - m).T)

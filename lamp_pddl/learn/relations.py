@@ -41,6 +41,28 @@ from lamp_pddl.learn.samples import PairTable, demo_pair_features, nearest_stati
 Atom = tuple[str, tuple[str, ...]]
 
 
+def region_scores(regions, feats: np.ndarray, channels: np.ndarray) -> np.ndarray:
+    """``(rows, regions)`` score of each feature row in each region (member iff >= 0), ``-inf``
+    where the row's grasp channel is not the region's. Regions whose class scores several at
+    once (``score_many``: the hand-written boxes, 42 slots in one Jenga table) are scored
+    together, the others one by one."""
+    out = np.full((len(feats), len(regions)), -np.inf)
+    groups: dict[tuple, list[int]] = {}
+    for k, r in enumerate(regions):
+        many = getattr(type(r), "score_many", None)
+        groups.setdefault((many, r.channel) if many is not None else (None, k), []).append(k)
+    for (many, _), ks in groups.items():
+        rows = channels == regions[ks[0]].channel
+        if not rows.any():
+            continue
+        sub = feats if rows.all() else feats[rows]
+        if many is None:
+            out[rows, ks[0]] = regions[ks[0]].score(sub)
+        else:
+            out[np.ix_(np.flatnonzero(rows), ks)] = many([regions[k] for k in ks], sub)
+    return out
+
+
 def relation_name(types: tuple[str, str], k: int) -> str:
     return f"{types[0]}_{types[1]}_{k}"
 
@@ -82,6 +104,9 @@ class Vocabulary:
         """Indices of the grippers with an ``empty_t`` relation."""
         self.index = {o.name: i for i, o in enumerate(objects)}
         self._layout = None  # built by _columns on the first decode
+        self._rows: list[dict] | None = None  # per table: input row -> code (remember_rows)
+        self._rows_size = 0
+        self._deps: dict[int, list[int]] = {}
 
     # ------------------------------------------------------------------ names
     def predicates(self) -> list[tuple[str, tuple[str, ...]]]:
@@ -138,53 +163,46 @@ class Vocabulary:
     # ------------------------------------------------------------------ classification
     def labels(self, poses: np.ndarray, held: np.ndarray) -> list[np.ndarray]:
         """Per pair table, ``(steps, pairs)`` region labels (0 = none) for poses ``(T, n, 7)``."""
-        out = []
-        for pv in self.pairs:
-            feats, ch = demo_pair_features(self.objects, pv.table, poses, held)
-            flat = feats.reshape(-1, feats.shape[-1])
-            best = np.zeros(flat.shape[0])
-            lab = np.zeros(flat.shape[0], np.int16)
-            chf = ch.reshape(-1)
-            for k, r in enumerate(pv.regions, start=1):
-                ok = chf == r.channel
-                if not ok.any():
-                    continue
-                sc = np.full(flat.shape[0], -np.inf)
-                sc[ok] = r.score(flat[ok])
-                better = (sc >= 0) & ((lab == 0) | (sc > best))
-                lab[better] = k
-                best[better] = sc[better]
-            lab = lab.reshape(ch.shape)
-            lab[~nearest_static_mask(self.objects, pv.table, poses)] = 0
-            out.append(lab)
-        return out
+        return [self._table_labels(pv, poses, held) for pv in self.pairs]
+
+    def _table_labels(self, pv: PairVocabulary, poses: np.ndarray, held: np.ndarray) -> np.ndarray:
+        feats, ch = demo_pair_features(self.objects, pv.table, poses, held)
+        sc = region_scores(pv.regions, feats.reshape(-1, feats.shape[-1]), ch.reshape(-1))
+        member = sc >= 0
+        # the best-scoring member region (the first of equals), 0 where the pair is in none
+        lab = np.where(member.any(axis=1), np.argmax(np.where(member, sc, -np.inf), axis=1) + 1, 0)
+        lab = lab.astype(np.int16).reshape(ch.shape)
+        lab[~nearest_static_mask(self.objects, pv.table, poses)] = 0
+        return lab
 
     def free(self, poses: np.ndarray, labels: list[np.ndarray]) -> list[np.ndarray]:
         """Per pair table, ``(steps, primaries, K)`` booleans: region k of a primary has room."""
-        out = []
-        for pv, lab in zip(self.pairs, labels):
-            prim = sorted({i for i, _ in pv.table.pairs})
-            T = poses.shape[0]
-            if not self._has_free(pv):
-                out.append(np.ones((T, 0, 0), dtype=bool))
+        return [self._table_free(pv, poses, lab) for pv, lab in zip(self.pairs, labels)]
+
+    def _table_free(self, pv: PairVocabulary, poses: np.ndarray, lab: np.ndarray) -> np.ndarray:
+        prim = sorted({i for i, _ in pv.table.pairs})
+        T = poses.shape[0]
+        if not self._has_free(pv):
+            return np.ones((T, 0, 0), dtype=bool)
+        res = np.ones((T, len(prim), len(pv.regions)), dtype=bool)
+        for pi, a in enumerate(prim):
+            cols = [c for c, (i, _) in enumerate(pv.table.pairs) if i == a]
+            mine = lab[:, cols]
+            occupied = np.unique(mine[mine > 0]).tolist()  # of the 42 Jenga slots, a few
+            if not occupied:
                 continue
-            res = np.ones((T, len(prim), len(pv.regions)), dtype=bool)
-            for pi, a in enumerate(prim):
-                cols = [c for c, (i, _) in enumerate(pv.table.pairs) if i == a]
-                bs = [pv.table.pairs[c][1] for c in cols]
-                rel, q = relative_arrays(poses[:, [a], :3], poses[:, [a], 3:], poses[:, bs, :3], poses[:, bs, 3:])
-                rel, _ = fold_primary(self.objects[a], rel, q)
-                clear = np.array([2.0 * self.objects[b].radius for b in bs])
-                for k, r in enumerate(pv.regions, start=1):
-                    inside = lab[:, cols] == k  # (T, nb)
-                    rows = np.flatnonzero(inside.any(axis=1))
-                    if not len(rows):
-                        continue
-                    d = np.linalg.norm(r.samples[None, :, None, :3] - rel[rows, None, :, :], axis=-1)
-                    blocked = (d < clear[None, None, :]) & inside[rows, None, :]
-                    res[rows, pi, k - 1] = ~np.all(blocked.any(axis=2), axis=1)
-            out.append(res)
-        return out
+            bs = [pv.table.pairs[c][1] for c in cols]
+            rel, q = relative_arrays(poses[:, [a], :3], poses[:, [a], 3:], poses[:, bs, :3], poses[:, bs, 3:])
+            rel, _ = fold_primary(self.objects[a], rel, q)
+            clear = np.array([2.0 * self.objects[b].radius for b in bs])
+            for k in occupied:
+                r = pv.regions[k - 1]
+                inside = mine == k  # (T, nb)
+                rows = np.flatnonzero(inside.any(axis=1))
+                d = np.linalg.norm(r.samples[None, :, None, :3] - rel[rows, None, :, :], axis=-1)
+                blocked = (d < clear[None, None, :]) & inside[rows, None, :]
+                res[rows, pi, k - 1] = ~np.all(blocked.any(axis=2), axis=1)
+        return res
 
     def holds(self, held: np.ndarray) -> list[np.ndarray]:
         """Per holding pair table, ``(steps, pairs)`` booleans: the gripper holds the secondary."""
@@ -192,13 +210,55 @@ class Vocabulary:
 
     def codes(self, poses: np.ndarray, held: np.ndarray) -> np.ndarray:
         """``(steps, columns)`` integer code of the abstract state: labels, free, holding and empty flags."""
-        labels = self.labels(poses, held)
-        free = self.free(poses, labels)
-        cols = [lab.astype(np.int16) for lab in labels] + [f.reshape(f.shape[0], -1).astype(np.int16) for f in free]
+        parts = [self._table_code(t, poses, held) for t in range(len(self.pairs))]
+        cols = [lab for lab, _ in parts] + [free for _, free in parts]
         cols += [h.astype(np.int16) for h in self.holds(held)]
         if self.empty_grippers:
             cols.append((held[:, list(self.empty_grippers)] < 0).astype(np.int16))
         return np.concatenate(cols, axis=1) if cols else np.zeros((poses.shape[0], 0), np.int16)
+
+    def remember_rows(self, size: int = 4096) -> None:
+        """Keep each pair table's code per distinct input (the poses and grasps of the bodies it
+        depends on), up to ``size`` per table, for a caller that classifies many states of one
+        scene. A refiner's candidate states differ from each other in the moved bodies only:
+        about half of a Cafe or Jenga solve's table rows repeat one seen before, and the tables
+        cost a fixed 0.2-2.5 ms each per call, whatever the number of rows. The codes are the
+        same with or without it."""
+        self._rows = [{} for _ in self.pairs]
+        self._rows_size = size
+
+    def _table_code(self, t: int, poses: np.ndarray, held: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Table ``t``'s label and free columns, ``(T, pairs)`` and ``(T, primaries * K)`` int16."""
+        if self._rows is None:
+            return self._compute_table_code(self.pairs[t], poses, held)
+        deps = self._depends(t)
+        sub_p, sub_h = np.ascontiguousarray(poses[:, deps]), np.ascontiguousarray(held[:, deps])
+        keys = [sub_p[i].tobytes() + sub_h[i].tobytes() for i in range(len(sub_p))]
+        memo = self._rows[t]
+        rows = [memo.get(key) for key in keys]
+        missing = [i for i, row in enumerate(rows) if row is None]
+        if missing:
+            lab, free = self._compute_table_code(self.pairs[t], poses[missing], held[missing])
+            if len(memo) + len(missing) > self._rows_size:
+                memo.clear()
+            for r, i in enumerate(missing):
+                rows[i] = memo[keys[i]] = (lab[r], free[r])
+        return np.stack([r[0] for r in rows]), np.stack([r[1] for r in rows])
+
+    def _compute_table_code(self, pv: PairVocabulary, poses: np.ndarray, held: np.ndarray
+                            ) -> tuple[np.ndarray, np.ndarray]:
+        lab = self._table_labels(pv, poses, held)
+        free = self._table_free(pv, poses, lab)
+        return lab, free.reshape(free.shape[0], -1).astype(np.int16)
+
+    def _depends(self, t: int) -> list[int]:
+        """The bodies table ``t``'s code depends on: its pairs' bodies, and every static body
+        (each may be the nearest reference, :func:`nearest_static_mask`)."""
+        if t not in self._deps:
+            pv = self.pairs[t]
+            self._deps[t] = sorted({i for pair in pv.table.pairs for i in pair}
+                                   | {k for k, o in enumerate(self.objects) if o.role == STATIC})
+        return self._deps[t]
 
     def decode(self, code: np.ndarray) -> frozenset[Atom]:
         """The set of ground atoms a code row stands for."""

@@ -26,6 +26,7 @@ regions are where bodies dwell relative to each other, not the places a motion s
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -60,13 +61,52 @@ every axis, so that no two equivalent orientations of an axis-aligned body tie."
 def symmetry_group(obj: LearnerObject) -> np.ndarray:
     """``(m, 3, 3)`` rotations that leave a discretely symmetric body unchanged (identity first):
     the ``n`` turns about its axis, and with ``flip`` each of them after a half turn about the
-    next axis (a box: ``n = 2``, the four half turns about x, y, z and the identity)."""
-    k = AXES[obj.symmetry_axis]
+    next axis (a box: ``n = 2``, the four half turns about x, y, z and the identity). Read-only."""
+    return _symmetry_group(obj.symmetry_axis, obj.symmetry_order, obj.flip)
+
+
+@lru_cache(maxsize=None)
+def _symmetry_group(symmetry_axis: str, symmetry_order: int, flip: bool) -> np.ndarray:
+    """:func:`symmetry_group` by its three inputs, built once: the features of every pair in
+    every classified state need it (as do :func:`_axis_turns` and :func:`_reference_matrix`)."""
+    group = _build_symmetry_group(symmetry_axis, symmetry_order, flip)
+    group.setflags(write=False)
+    return group
+
+
+@lru_cache(maxsize=None)
+def _axis_turns(k: int, n: int) -> tuple[np.ndarray, ...]:
+    """The rotation matrices of the ``n``-fold turns about axis ``k`` (identity excluded)."""
     axis = np.zeros(3)
     axis[k] = 1.0
-    turns = [quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * s / obj.symmetry_order))
-             for s in range(obj.symmetry_order)]
-    if obj.flip:
+    turns = tuple(quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * step / n)) for step in range(1, n))
+    for t in turns:
+        t.setflags(write=False)
+    return turns
+
+
+@lru_cache(maxsize=None)
+def _reference_matrix(k: int) -> np.ndarray:
+    """The transposed rotation by ``FOLD_REFERENCE`` about axis ``k`` (or, ``k = -1``, the flip
+    reference :data:`FLIP_ROTATION_REFERENCE`)."""
+    if k < 0:
+        v = np.array(FLIP_ROTATION_REFERENCE)
+        ref = quat_to_matrix(quat_from_axis_angle(v, np.linalg.norm(v)))
+    else:
+        axis = np.zeros(3)
+        axis[k] = 1.0
+        ref = quat_to_matrix(quat_from_axis_angle(axis, FOLD_REFERENCE)).T
+    ref.setflags(write=False)
+    return ref
+
+
+def _build_symmetry_group(symmetry_axis: str, symmetry_order: int, flip: bool) -> np.ndarray:
+    k = AXES[symmetry_axis]
+    axis = np.zeros(3)
+    axis[k] = 1.0
+    turns = [quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * s / symmetry_order))
+             for s in range(symmetry_order)]
+    if flip:
         across = np.zeros(3)
         across[(k + 1) % 3] = 1.0
         half = quat_to_matrix(quat_from_axis_angle(across, np.pi))
@@ -121,22 +161,19 @@ def rotation_feature(secondary: LearnerObject, quat: np.ndarray) -> np.ndarray:
         return r[..., :, k].copy()
     n = secondary.symmetry_order
     if secondary.flip:
-        v = np.array(FLIP_ROTATION_REFERENCE)
-        ref = quat_to_matrix(quat_from_axis_angle(v, np.linalg.norm(v)))
+        ref = _reference_matrix(-1)
         cand = np.einsum("...ij,mjk->...mik", r, symmetry_group(secondary))
         best = np.argmax(np.einsum("ji,...mji->...m", ref, cand), axis=-1)
         pick = np.take_along_axis(cand, best[..., None, None, None], axis=-3)[..., 0, :, :]
         return np.concatenate([pick[..., :, 0], pick[..., :, 1]], axis=-1)
-    axis = np.zeros(3)
-    axis[k] = 1.0
-    ref = quat_to_matrix(quat_from_axis_angle(axis, FOLD_REFERENCE)).T  # the representative nearest Rz(0.3)
+    ref = _reference_matrix(k)  # the representative nearest Rz(0.3)
 
     def closeness(m):
         return np.trace(ref @ m, axis1=-2, axis2=-1)
 
     best, best_trace = r, closeness(r)
-    for step in range(1, n):
-        rk = r @ quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * step / n))
+    for turn in _axis_turns(k, n):
+        rk = r @ turn
         tr = closeness(rk)
         better = tr > best_trace + 1e-12
         best = np.where(better[..., None, None], rk, best)

@@ -61,12 +61,14 @@ class PairSamples:
         return (np.concatenate(self.features), np.concatenate(self.demos), np.concatenate(self.channels))
 
 
-def _box_distance(obj: LearnerObject, pose: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Distance from ``points`` ``(T, N, 3)`` to ``obj``'s oriented bounding box at ``pose`` ``(T, 7)``."""
+def _box_distances(objs: list[LearnerObject], poses: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """``(T, P, N)`` distances from ``points`` ``(T, N, 3)`` to the oriented bounding box of each
+    of ``objs`` at ``poses`` ``(T, P, 7)``, all at once (five tables and a counter: one pass)."""
     from lamp_pddl.geometry import quat_conjugate, quat_rotate
 
-    local = quat_rotate(quat_conjugate(pose[:, None, 3:]), points - pose[:, None, :3])
-    excess = np.maximum(np.abs(local) - np.asarray(obj.half_extents), 0.0)
+    local = quat_rotate(quat_conjugate(poses[:, :, None, 3:]), points[:, None, :, :] - poses[:, :, None, :3])
+    half = np.array([o.half_extents for o in objs], float)
+    excess = np.maximum(np.abs(local) - half[None, :, None, :], 0.0)
     return np.linalg.norm(excess, axis=-1)
 
 
@@ -100,7 +102,7 @@ def nearest_static_mask(objects: tuple[LearnerObject, ...], table: PairTable, po
         if first.marker:
             d = np.linalg.norm(poses[:, peers, None, :3] - pts[:, None, :, :], axis=-1)
         else:
-            d = np.stack([_box_distance(objects[q], poses[:, q], pts) for q in peers], axis=1)
+            d = _box_distances([objects[q] for q in peers], poses[:, peers], pts)
         d = d + 1e-9 * size[None, :, None] / size.max()  # (T, P, O); ties: the smaller piece wins
         nearest = np.asarray(peers)[np.argmin(d, axis=1)]  # (T, O)
         column = {o: c for c, o in enumerate(others)}

@@ -30,7 +30,9 @@ class TaskView:
     def create(model: LearnedModel, scene: Scene, link_frames: tuple[str, ...], grippers: tuple[str, ...]
                ) -> "TaskView":
         objects = learner_objects(scene, tuple(f for f in link_frames if f in model.types), "task scene")
-        return TaskView(model, scene, objects, grippers, model.vocabulary(objects, grippers))
+        vocabulary = model.vocabulary(objects, grippers)
+        vocabulary.remember_rows()  # a solve classifies thousands of states of this one scene
+        return TaskView(model, scene, objects, grippers, vocabulary)
 
     def index(self, name: str) -> int:
         return self.vocabulary.index[name]

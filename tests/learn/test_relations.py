@@ -73,3 +73,63 @@ def test_every_exclusion_holds_in_every_demonstrated_state(packing, packing_mode
                 assert others == {(p, args)}, (i, p, args, others)
                 checked += 1
     assert checked > 10
+
+
+def _demo_arrays(packing, packing_model, n_demos=3):
+    from lamp_pddl.dataset import Dataset
+    from lamp_pddl.learn.model import load_model
+    from lamp_pddl.learn.objects import held_matrix, learner_objects, trajectory_poses
+
+    model, ds = load_model(packing_model), Dataset.open(packing)
+    objects = learner_objects(ds.manifest.scene, tuple(f for f in ds.manifest.link_frames if f in model.types), "scene")
+    arrays = []
+    for i in ds.demo_ids()[:n_demos]:
+        tr = ds.read_demo(i)
+        arrays.append((trajectory_poses(objects, ds.manifest.scene, tr), held_matrix(objects, tr)))
+    poses = np.concatenate([p for p, _ in arrays])
+    held = np.concatenate([h for _, h in arrays])
+    return model.vocabulary(objects, ds.manifest.grippers), model, objects, ds, poses, held
+
+
+def test_remembered_rows_give_the_same_codes_and_are_not_classified_again(packing, packing_model, monkeypatch):
+    from lamp_pddl.learn import relations
+
+    vocab, model, objects, ds, poses, held = _demo_arrays(packing, packing_model)
+    plain = vocab.codes(poses, held)
+    remembering = model.vocabulary(objects, ds.manifest.grippers)
+    remembering.remember_rows(size=64)  # smaller than the rows: forgets and relearns as it goes
+    chunks = [remembering.codes(poses[i:i + 25], held[i:i + 25]) for i in range(0, len(poses), 25)]
+    np.testing.assert_array_equal(np.concatenate(chunks), plain)
+    one = [remembering.codes(poses[i:i + 1], held[i:i + 1])[0] for i in range(0, len(poses), 7)]
+    np.testing.assert_array_equal(np.stack(one), plain[::7])
+
+    calls = []
+    real = relations.demo_pair_features
+    monkeypatch.setattr(relations, "demo_pair_features", lambda *a, **k: calls.append(1) or real(*a, **k))
+    remembering.remember_rows()
+    first = remembering.codes(poses[:40], held[:40])
+    n_first = len(calls)
+    again = remembering.codes(poses[:40], held[:40])
+    assert n_first == len(vocab.pairs) and len(calls) == n_first  # every table once, then none
+    np.testing.assert_array_equal(first, again)
+    moved = poses[:40].copy()
+    moved[:, [i for i, o in enumerate(objects) if o.role == MOVABLE][0], 0] += 0.01
+    np.testing.assert_array_equal(remembering.codes(moved, held[:40]), vocab.codes(moved, held[:40]))
+    assert len(calls) > n_first  # a moved body is classified afresh
+
+
+def test_a_pair_is_labelled_with_its_best_scoring_region_or_none():
+    from lamp_pddl.learn.relations import region_scores
+
+    near = Region(("table", "can"), -1, np.ones(1), np.zeros((1, 3)), 0.01 * np.eye(3)[None], -5.0, 1.0, 1,
+                  np.zeros(3), np.zeros((1, 3)))
+    wide = Region(("table", "can"), -1, np.ones(1), np.zeros((1, 3)), 1.0 * np.eye(3)[None], -5.0, 1.0, 1,
+                  np.zeros(3), np.zeros((1, 3)))
+    feats = np.array([[0.0, 0.0, 0.0], [0.5, 0.0, 0.0], [9.0, 0.0, 0.0]])
+    sc = region_scores((near, wide), feats, np.full(3, -1))
+    np.testing.assert_allclose(sc[:, 0], near.score(feats))
+    np.testing.assert_allclose(sc[:, 1], wide.score(feats))
+    assert sc[0, 0] > sc[0, 1] >= 0 and sc[1, 0] < 0 <= sc[1, 1] and np.all(sc[2] < 0)
+    gripper = Region(("gripper", "can"), 1, np.ones(1), np.zeros((1, 3)), np.eye(3)[None], -5.0, 1.0, 1,
+                     np.zeros(3), np.zeros((1, 3)))
+    assert np.all(np.isneginf(region_scores((gripper,), feats, np.zeros(3, np.int8))))  # another channel
