@@ -46,7 +46,10 @@ def se3(p: Pose) -> pin.SE3:
 
 
 def pose_of(m: pin.SE3) -> Pose:
-    return Pose.normalized(m.translation, pin.SE3ToXYZQUAT(m)[3:])
+    """``m`` as a Pose: :meth:`Pose.normalized`'s numbers, from plain floats (forward kinematics
+    makes ~100,000 of these per solve; the numpy checks took a twelfth of the refinement)."""
+    v = pin.SE3ToXYZQUAT(m).tolist()
+    return Pose._unit((v[0], v[1], v[2]), (v[3], v[4], v[5], v[6]))
 
 
 def coal_shape(shape: Shape, mesh_base: Path | None = None):

@@ -162,3 +162,18 @@ def test_the_broad_phase_gives_the_answers_of_checking_every_pair():
             assert got == [world.collides_pairwise(robot.to_pin(q), moving) for q in qs], (phase, moving)
             answers.append(sum(got))
     assert all(0 < n < len(qs) for n in answers)  # both answers occur in every phase
+
+
+def test_a_placement_becomes_the_pose_normalized_would_give():
+    """pose_of skips numpy's checks for speed; its poses must be Pose.normalized's, to the bit."""
+    import pinocchio as pin
+
+    from lamp_pddl.backends.pinocchio.world import pose_of
+
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        q = rng.normal(size=4)
+        m = pin.XYZQUATToSE3(np.concatenate([rng.normal(size=3), q / np.linalg.norm(q)]))
+        fast, slow = pose_of(m), Pose.normalized(m.translation, pin.SE3ToXYZQUAT(m)[3:])
+        assert fast.position == slow.position and fast.quaternion == slow.quaternion
+        assert fast.quaternion[3] >= 0.0
