@@ -47,7 +47,7 @@ def se3(p: Pose) -> pin.SE3:
 
 def pose_of(m: pin.SE3) -> Pose:
     """``m`` as a Pose: :meth:`Pose.normalized`'s numbers, from plain floats (forward kinematics
-    makes ~100,000 of these per solve; the numpy checks took a twelfth of the refinement)."""
+    makes ~100,000 of these per solve; the numpy checks took about a tenth of the refinement)."""
     v = pin.SE3ToXYZQUAT(m).tolist()
     return Pose._unit((v[0], v[1], v[2]), (v[3], v[4], v[5], v[6]))
 

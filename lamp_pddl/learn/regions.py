@@ -85,7 +85,8 @@ class Region:
     @cached_property
     def _cholesky(self) -> np.ndarray:
         """The covariances' Cholesky factors, once: a refiner classifies a state per candidate
-        pose, and factoring every region's covariances again was a tenth of that."""
+        pose, and every call factored every region's covariances again (3% of a learned Cafe
+        state's classification)."""
         return np.linalg.cholesky(self.covariances)
 
     def score(self, feats: np.ndarray) -> np.ndarray:
