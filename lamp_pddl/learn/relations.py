@@ -222,7 +222,7 @@ class Vocabulary:
         depends on), up to ``size`` per table, for a caller that classifies many states of one
         scene. A refiner's candidate states differ from each other in the moved bodies only:
         about half of a Cafe or Jenga solve's table rows repeat one seen before, and the tables
-        cost a fixed 0.2-2.5 ms each per call, whatever the number of rows. The codes are the
+        cost about 0.2-3 ms each per call, almost whatever the number of rows. The codes are the
         same with or without it."""
         self._rows = [{} for _ in self.pairs]
         self._rows_size = size
