@@ -29,6 +29,7 @@ For each ordered type pair ``(t1, t2)`` with regions ``1..K`` (LAMP Sec. 3.2):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -41,17 +42,23 @@ from lamp_pddl.learn.samples import PairTable, demo_pair_features, nearest_stati
 Atom = tuple[str, tuple[str, ...]]
 
 
-def region_scores(regions, feats: np.ndarray, channels: np.ndarray) -> np.ndarray:
-    """``(rows, regions)`` score of each feature row in each region (member iff >= 0), ``-inf``
-    where the row's grasp channel is not the region's. Regions whose class scores several at
-    once (``score_many``: the hand-written boxes, 42 slots in one Jenga table) are scored
-    together, the others one by one."""
-    out = np.full((len(feats), len(regions)), -np.inf)
+def score_groups(regions) -> tuple[tuple[object, tuple[int, ...]], ...]:
+    """Which regions :func:`region_scores` scores together: ``(score_many or None, indices)``,
+    one group per class with a ``score_many`` and grasp channel, every other region alone."""
     groups: dict[tuple, list[int]] = {}
     for k, r in enumerate(regions):
         many = getattr(type(r), "score_many", None)
         groups.setdefault((many, r.channel) if many is not None else (None, k), []).append(k)
-    for (many, _), ks in groups.items():
+    return tuple((many, tuple(ks)) for (many, _), ks in groups.items())
+
+
+def region_scores(regions, feats: np.ndarray, channels: np.ndarray, groups=None) -> np.ndarray:
+    """``(rows, regions)`` score of each feature row in each region (member iff >= 0), ``-inf``
+    where the row's grasp channel is not the region's. Regions whose class scores several at
+    once (``score_many``: the hand-written boxes, 42 slots in one Jenga table) are scored
+    together, the others one by one (``groups``: :func:`score_groups` of ``regions``, if known)."""
+    out = np.full((len(feats), len(regions)), -np.inf)
+    for many, ks in (score_groups(regions) if groups is None else groups):
         rows = channels == regions[ks[0]].channel
         if not rows.any():
             continue
@@ -59,7 +66,7 @@ def region_scores(regions, feats: np.ndarray, channels: np.ndarray) -> np.ndarra
         if many is None:
             out[rows, ks[0]] = regions[ks[0]].score(sub)
         else:
-            out[np.ix_(np.flatnonzero(rows), ks)] = many([regions[k] for k in ks], sub)
+            out[np.ix_(np.flatnonzero(rows), list(ks))] = many([regions[k] for k in ks], sub)
     return out
 
 
@@ -83,6 +90,20 @@ def empty_name(gripper_type: str) -> str:
 class PairVocabulary:
     table: PairTable
     regions: tuple[Region, ...]
+
+    @cached_property
+    def groups(self) -> tuple[tuple[object, tuple[int, ...]], ...]:
+        """:func:`score_groups` of the regions, once (classification runs per candidate state)."""
+        return score_groups(self.regions)
+
+    @cached_property
+    def by_primary(self) -> tuple[tuple[int, list[int], list[int]], ...]:
+        """Per primary body (in index order): its pair columns and their secondaries."""
+        out = []
+        for a in sorted({i for i, _ in self.table.pairs}):
+            cols = [c for c, (i, _) in enumerate(self.table.pairs) if i == a]
+            out.append((a, cols, [self.table.pairs[c][1] for c in cols]))
+        return tuple(out)
 
 
 class Vocabulary:
@@ -167,7 +188,7 @@ class Vocabulary:
 
     def _table_labels(self, pv: PairVocabulary, poses: np.ndarray, held: np.ndarray) -> np.ndarray:
         feats, ch = demo_pair_features(self.objects, pv.table, poses, held)
-        sc = region_scores(pv.regions, feats.reshape(-1, feats.shape[-1]), ch.reshape(-1))
+        sc = region_scores(pv.regions, feats.reshape(-1, feats.shape[-1]), ch.reshape(-1), pv.groups)
         member = sc >= 0
         # the best-scoring member region (the first of equals), 0 where the pair is in none
         lab = np.where(member.any(axis=1), np.argmax(np.where(member, sc, -np.inf), axis=1) + 1, 0)
@@ -180,18 +201,15 @@ class Vocabulary:
         return [self._table_free(pv, poses, lab) for pv, lab in zip(self.pairs, labels)]
 
     def _table_free(self, pv: PairVocabulary, poses: np.ndarray, lab: np.ndarray) -> np.ndarray:
-        prim = sorted({i for i, _ in pv.table.pairs})
         T = poses.shape[0]
         if not self._has_free(pv):
             return np.ones((T, 0, 0), dtype=bool)
-        res = np.ones((T, len(prim), len(pv.regions)), dtype=bool)
-        for pi, a in enumerate(prim):
-            cols = [c for c, (i, _) in enumerate(pv.table.pairs) if i == a]
+        res = np.ones((T, len(pv.by_primary), len(pv.regions)), dtype=bool)
+        for pi, (a, cols, bs) in enumerate(pv.by_primary):
             mine = lab[:, cols]
             occupied = np.unique(mine[mine > 0]).tolist()  # of the 42 Jenga slots, a few
             if not occupied:
                 continue
-            bs = [pv.table.pairs[c][1] for c in cols]
             rel, q = relative_arrays(poses[:, [a], :3], poses[:, [a], 3:], poses[:, bs, :3], poses[:, bs, 3:])
             rel, _ = fold_primary(self.objects[a], rel, q)
             clear = np.array([2.0 * self.objects[b].radius for b in bs])

@@ -69,7 +69,17 @@ def symmetry_group(obj: LearnerObject) -> np.ndarray:
 def _symmetry_group(symmetry_axis: str, symmetry_order: int, flip: bool) -> np.ndarray:
     """:func:`symmetry_group` by its three inputs, built once: the features of every pair in
     every classified state need it (as do :func:`_axis_turns` and :func:`_reference_matrix`)."""
-    group = _build_symmetry_group(symmetry_axis, symmetry_order, flip)
+    k = AXES[symmetry_axis]
+    axis = np.zeros(3)
+    axis[k] = 1.0
+    turns = [quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * s / symmetry_order))
+             for s in range(symmetry_order)]
+    if flip:
+        across = np.zeros(3)
+        across[(k + 1) % 3] = 1.0
+        half = quat_to_matrix(quat_from_axis_angle(across, np.pi))
+        turns += [t @ half for t in turns]
+    group = np.array(turns)
     group.setflags(write=False)
     return group
 
@@ -98,20 +108,6 @@ def _reference_matrix(k: int) -> np.ndarray:
         ref = quat_to_matrix(quat_from_axis_angle(axis, FOLD_REFERENCE)).T
     ref.setflags(write=False)
     return ref
-
-
-def _build_symmetry_group(symmetry_axis: str, symmetry_order: int, flip: bool) -> np.ndarray:
-    k = AXES[symmetry_axis]
-    axis = np.zeros(3)
-    axis[k] = 1.0
-    turns = [quat_to_matrix(quat_from_axis_angle(axis, 2 * np.pi * s / symmetry_order))
-             for s in range(symmetry_order)]
-    if flip:
-        across = np.zeros(3)
-        across[(k + 1) % 3] = 1.0
-        half = quat_to_matrix(quat_from_axis_angle(across, np.pi))
-        turns += [t @ half for t in turns]
-    return np.array(turns)
 
 
 def _flip_fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
