@@ -13,6 +13,16 @@
 * **World poses** (Dinner): the goal configuration puts each object at its target; the goal is
   the relations it has with the goal-location markers placed there (``loc_glass_1``...).
 
+A structure or pose goal is met within its tolerance (1 cm and 0.1 rad by default), and the
+demonstrations rarely put an object exactly where a test structure's slot is: every Keva plank
+was released 1 mm above its support, so "flat on a flat plank" was learned 8.8 mm above the
+plank's centre, and a test stack's slots, 7.8 mm apart, lie just outside it. So a pair that is
+in none of its regions in the goal configuration also gets the region that puts the object
+within half the goal's tolerance of its slot (relative to the reference at its own slot) for at
+least ``share`` of the region's samples: half, so that the reference may be off by the other
+half. Without it no relation would say where the stack's planks go; with the whole tolerance the
+plank two above another would also be "flat on it" (6.8 mm from that), which no build can be.
+
 Robot parts appear in goals only to say the robot has let go: every goal object must be in
 the ``_0`` relation with every gripper (released and left, as at the end of every successful
 demonstration); a geometric goal is met by objects at rest, not by objects still in hand. A
@@ -30,6 +40,7 @@ from lamp_pddl.geometry import Pose
 from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.learn.relations import Atom, relation_name
 from lamp_pddl.learn.relposes import features_to_pose
+from lamp_pddl.learn.samples import demo_pair_features, nearest_static_mask
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.task import PoseGoal, RegionGoal, StructureGoal, Task
@@ -102,7 +113,8 @@ def _transcribe(view: TaskView, task: Task, links: dict[str, Pose], rng: np.rand
     goal = task.goal
     if isinstance(goal, (StructureGoal, PoseGoal)):
         state, objs = goal_configuration(task)
-        atoms = _region_atoms(view, state, links, objs)
+        atoms = _region_atoms(view, state, links, objs) | _tolerated_atoms(view, state, links, objs, goal.tolerance,
+                                                                           rng, n_samples)
         if not atoms:
             raise GoalTranscriptionError("no learned relation holds in the goal configuration")
         # an object no relation names could end anywhere: the plan would build the rest and
@@ -115,6 +127,54 @@ def _transcribe(view: TaskView, task: Task, links: dict[str, Pose], rng: np.rand
     if isinstance(goal, RegionGoal):
         return _transcribe_regions(view, task, goal, rng, n_samples)
     raise GoalTranscriptionError(f"unsupported goal kind {type(goal).__name__}")
+
+
+def _rotation_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angles between the rotations of rotation features ``a`` (n, d) and ``b`` (d,): an axis
+    (d = 3, a body with continuous symmetry) or two matrix columns (d = 6)."""
+    if a.shape[1] == 3:
+        ua = a / np.linalg.norm(a, axis=1, keepdims=True)
+        return np.arccos(np.clip(ua @ (b / np.linalg.norm(b)), -1.0, 1.0))
+
+    def frames(x):
+        c0 = x[:, :3] / np.linalg.norm(x[:, :3], axis=1, keepdims=True)
+        c1 = x[:, 3:6] - np.sum(x[:, 3:6] * c0, axis=1, keepdims=True) * c0
+        c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
+        return np.stack([c0, c1, np.cross(c0, c1)], axis=-1)
+
+    trace = np.einsum("nij,nij->n", frames(a), frames(b[None]))
+    return np.arccos(np.clip((trace - 1.0) / 2.0, -1.0, 1.0))
+
+
+def _tolerated_atoms(view: TaskView, state: WorldState, links, goal_objects: set[str], tolerance,
+                     rng: np.random.Generator, n_samples: int, share: float = 0.5) -> frozenset[Atom]:
+    """Relations of the pairs in no region in the goal configuration whose samples put the
+    object within half of ``tolerance`` of its goal pose for at least ``share`` of them (module
+    doc); the region with the largest such share, the first of equals."""
+    voc = view.vocabulary
+    poses, held = view.poses(state, links)
+    goal_idx = {voc.index[o] for o in goal_objects if o in voc.index}
+    out = set()
+    for pv, lab in zip(voc.pairs, voc.labels(poses[None], held[None])):
+        if pv.table.has_channel or any(voc.objects[i].role == ROBOT for i in pv.table.pairs[0]):
+            continue
+        cols = [c for c, (i, j) in enumerate(pv.table.pairs) if lab[0, c] == 0 and {i, j} & goal_idx]
+        if not cols:
+            continue
+        feats = demo_pair_features(voc.objects, pv.table, poses[None], held[None])[0][0]
+        near = nearest_static_mask(voc.objects, pv.table, poses[None])[0]
+        samples = [r.sample(n_samples, rng) for r in pv.regions]
+        for c in cols:
+            if not near[c]:
+                continue
+            f = feats[c]
+            within = [float(np.mean((np.linalg.norm(x[:, :3] - f[:3], axis=1) <= tolerance.position / 2)
+                                    & (_rotation_angle(x[:, 3:], f[3:]) <= tolerance.angle / 2))) for x in samples]
+            k = int(np.argmax(within))  # the first of equals
+            if within[k] >= share:
+                i, j = pv.table.pairs[c]
+                out.add((relation_name(pv.table.types, k + 1), (voc.objects[i].name, voc.objects[j].name)))
+    return frozenset(out)
 
 
 def _transcribe_regions(view: TaskView, task: Task, goal: RegionGoal, rng, n_samples: int) -> frozenset[Atom]:

@@ -1,4 +1,5 @@
-"""Goal transcription: which object takes which slot of a structure, and goals a model cannot say."""
+"""Goal transcription: which object takes which slot of a structure, goals a model cannot say, and
+relations that hold within the goal's tolerance."""
 from lamp_pddl.domains import get_domain
 from lamp_pddl.solve.goals import goal_configuration, natural_key
 
@@ -36,3 +37,69 @@ def test_a_goal_object_no_relation_names_is_an_error_naming_it():
     view = TaskView.create(load_any_model("expert:jenga"), task.scene, b.link_frames, b.grippers)
     with pytest.raises(GoalTranscriptionError, match="block2, block3"):
         transcribe(view, task, b.forward_kinematics(np.array(task.initial.joints)), np.random.default_rng(0))
+
+
+STACK_DOMAIN = """(define (domain keva)
+  (:requirements :strips :typing)
+  (:types plank loc)
+  (:predicates (loc_plank_0 ?a - loc ?b - plank) (loc_plank_1 ?a - loc ?b - plank)
+               (plank_plank_0 ?a - plank ?b - plank) (plank_plank_1 ?a - plank ?b - plank))
+  (:action stack
+    :parameters (?a - plank ?b - plank)
+    :precondition (and (plank_plank_0 ?a ?b))
+    :effect (and (plank_plank_1 ?a ?b) (not (plank_plank_0 ?a ?b)))))
+"""
+STACK_RELATIONS = """schema: lamp_pddl.expert/1
+domain: keva
+relations:
+  loc_plank_1:
+    meaning: the plank lies at the marker
+    position: {low: [-0.001, -0.001, -0.001], high: [0.001, 0.001, 0.001]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+  plank_plank_1:
+    meaning: the plank lies on the other, released 1 mm above it (as a demonstrator places it)
+    position: {low: [-0.001, -0.001, 0.0083], high: [0.001, 0.001, 0.0093]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.05
+"""
+
+
+def _stack_goal(tmp_path, tolerance=None):
+    import dataclasses
+
+    import numpy as np
+
+    from hand_models import load_hand_model
+    from lamp_pddl.registry import create_backend
+    from lamp_pddl.solve.abstraction import TaskView
+    from lamp_pddl.solve.goals import transcribe
+    from lamp_pddl.task import GoalTolerance
+
+    task = get_domain("keva").test_task("flat_stack_5")  # slots 7.8 mm apart: no plank_plank_1 holds
+    if tolerance is not None:
+        task = dataclasses.replace(task, goal=dataclasses.replace(task.goal, tolerance=GoalTolerance(*tolerance)))
+    model = load_hand_model(tmp_path, {"domain.pddl": STACK_DOMAIN, "expert.yaml": STACK_RELATIONS})
+    b = create_backend()
+    b.load(task.scene)
+    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    return transcribe(view, task, b.forward_kinematics(np.array(task.initial.joints)), np.random.default_rng(0))
+
+
+def test_a_relation_within_half_the_goals_tolerance_of_a_slot_describes_it(tmp_path):
+    goal = _stack_goal(tmp_path)
+    on = sorted(args for p, args in goal if p == "plank_plank_1")
+    # each plank on the one below (1 mm off its slot), both ways; not on the plank two below
+    # (8.8 mm where the slot is 15.6 mm: more than half the 1 cm tolerance)
+    pairs = [(f"plank{i}", f"plank{i + 1}") for i in range(1, 5)]
+    assert on == sorted(pairs + [(b, a) for a, b in pairs])
+    assert ("loc_plank_1", ("goal1", "plank1")) in goal
+
+
+def test_a_tighter_goal_tolerance_leaves_the_stack_unsaid(tmp_path):
+    import pytest
+
+    from lamp_pddl.solve.goals import GoalTranscriptionError
+
+    with pytest.raises(GoalTranscriptionError, match="plank2, plank3, plank4, plank5"):
+        _stack_goal(tmp_path, tolerance=(0.0015, 0.1))
