@@ -129,21 +129,22 @@ def _transcribe(view: TaskView, task: Task, links: dict[str, Pose], rng: np.rand
     raise GoalTranscriptionError(f"unsupported goal kind {type(goal).__name__}")
 
 
-def _rotation_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Angles between the rotations of rotation features ``a`` (n, d) and ``b`` (d,): an axis
-    (d = 3, a body with continuous symmetry) or two matrix columns (d = 6)."""
-    if a.shape[1] == 3:
-        ua = a / np.linalg.norm(a, axis=1, keepdims=True)
-        return np.arccos(np.clip(ua @ (b / np.linalg.norm(b)), -1.0, 1.0))
+def _rotation_frames(x: np.ndarray) -> np.ndarray:
+    """``(n, 3, 3)`` rotations of ``(n, 6)`` rotation features (two matrix columns), or ``(n, 3)``
+    unit axes of ``(n, 3)`` ones (a body with continuous symmetry)."""
+    if x.shape[1] == 3:
+        return x / np.linalg.norm(x, axis=1, keepdims=True)
+    c0 = x[:, :3] / np.linalg.norm(x[:, :3], axis=1, keepdims=True)
+    c1 = x[:, 3:6] - np.sum(x[:, 3:6] * c0, axis=1, keepdims=True) * c0
+    c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
+    return np.stack([c0, c1, np.cross(c0, c1)], axis=-1)
 
-    def frames(x):
-        c0 = x[:, :3] / np.linalg.norm(x[:, :3], axis=1, keepdims=True)
-        c1 = x[:, 3:6] - np.sum(x[:, 3:6] * c0, axis=1, keepdims=True) * c0
-        c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
-        return np.stack([c0, c1, np.cross(c0, c1)], axis=-1)
 
-    trace = np.einsum("nij,nij->n", frames(a), frames(b[None]))
-    return np.arccos(np.clip((trace - 1.0) / 2.0, -1.0, 1.0))
+def _rotation_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``(len(a), len(b))`` angles between the rotations of :func:`_rotation_frames` ``a`` and ``b``."""
+    if a.ndim == 2:
+        return np.arccos(np.clip(a @ b.T, -1.0, 1.0))
+    return np.arccos(np.clip((np.einsum("aij,bij->ab", a, b) - 1.0) / 2.0, -1.0, 1.0))
 
 
 def _tolerated_atoms(view: TaskView, state: WorldState, links, goal_objects: set[str], tolerance,
@@ -158,22 +159,23 @@ def _tolerated_atoms(view: TaskView, state: WorldState, links, goal_objects: set
     for pv, lab in zip(voc.pairs, voc.labels(poses[None], held[None])):
         if pv.table.has_channel or any(voc.objects[i].role == ROBOT for i in pv.table.pairs[0]):
             continue
-        cols = [c for c, (i, j) in enumerate(pv.table.pairs) if lab[0, c] == 0 and {i, j} & goal_idx]
+        near = nearest_static_mask(voc.objects, pv.table, poses[None])[0]
+        cols = [c for c, (i, j) in enumerate(pv.table.pairs) if lab[0, c] == 0 and near[c] and {i, j} & goal_idx]
         if not cols:
             continue
-        feats = demo_pair_features(voc.objects, pv.table, poses[None], held[None])[0][0]
-        near = nearest_static_mask(voc.objects, pv.table, poses[None])[0]
-        samples = [r.sample(n_samples, rng) for r in pv.regions]
-        for c in cols:
-            if not near[c]:
-                continue
-            f = feats[c]
-            within = [float(np.mean((np.linalg.norm(x[:, :3] - f[:3], axis=1) <= tolerance.position / 2)
-                                    & (_rotation_angle(x[:, 3:], f[3:]) <= tolerance.angle / 2))) for x in samples]
-            k = int(np.argmax(within))  # the first of equals
-            if within[k] >= share:
+        f = demo_pair_features(voc.objects, pv.table, poses[None], held[None])[0][0][cols]
+        f_rot = _rotation_frames(f[:, 3:])
+        within = np.empty((len(cols), len(pv.regions)))  # per pair, per region: share of its samples
+        for k, region in enumerate(pv.regions):
+            x = region.sample(n_samples, rng)
+            close = np.linalg.norm(f[:, None, :3] - x[None, :, :3], axis=2) <= tolerance.position / 2
+            close &= _rotation_angles(f_rot, _rotation_frames(x[:, 3:])) <= tolerance.angle / 2
+            within[:, k] = close.mean(axis=1)
+        best = np.argmax(within, axis=1)  # the first of equals
+        for c, k, w in zip(cols, best, within[np.arange(len(cols)), best]):
+            if w >= share:
                 i, j = pv.table.pairs[c]
-                out.add((relation_name(pv.table.types, k + 1), (voc.objects[i].name, voc.objects[j].name)))
+                out.add((relation_name(pv.table.types, int(k) + 1), (voc.objects[i].name, voc.objects[j].name)))
     return frozenset(out)
 
 
