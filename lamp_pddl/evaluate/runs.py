@@ -202,7 +202,6 @@ def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, t
     from lamp_pddl.learn.model import load_model
     from lamp_pddl.provenance import code_digest
     from lamp_pddl.registry import BACKENDS
-    from lamp_pddl.solve.goals import GoalTranscriptionError
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.validate import ValidationConfig, validate_trajectory
 
@@ -220,12 +219,8 @@ def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, t
             return row
     where = Path(out) / "solves" / model_label(model, n, seed) / task_name
     m = load_expert(expert_dir(cfg.domain)) if model == "expert" else load_model(Path(out) / "models" / f"n{n}_s{seed}")
-    try:
-        r = solve_task(m, task, where, topk=cfg.topk, engine=cfg.engine, k=cfg.k, timeout=cfg.timeout, seed=seed,
-                       backend=cfg.backend)
-    except GoalTranscriptionError as exc:  # the model has no relation for the goal: it cannot solve the task
-        row.update(status="unsolvable", detail=f"goal not expressible in the model: {exc}")
-        return row
+    r = solve_task(m, task, where, topk=cfg.topk, engine=cfg.engine, k=cfg.k, timeout=cfg.timeout, seed=seed,
+                   backend=cfg.backend)  # a goal the model cannot say is an "unsolvable" result
     row.update(status=r.status, plan_length=len(r.plan), plans_tried=r.plans_tried, samples=r.samples,
                times={k: round(v, 3) for k, v in r.times.items()}, detail=r.detail)
     if r.status == "solved":

@@ -2,7 +2,8 @@
 
 Output directory::
 
-    problem.pddl     the task as a PDDL problem of the model's domain
+    problem.pddl     the task as a PDDL problem of the model's domain (not when the model cannot
+                     express the goal: then ``status`` is ``unsolvable`` and ``detail`` says why)
     plan.txt         the refined plan, one ground action per line
     trajectory.npz   the robot trajectory in the dataset format (only when solved)
     result.json      status, sizes, plans tried, samples, times, validation, and the digest of
@@ -36,7 +37,8 @@ def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str 
     out.mkdir(parents=True, exist_ok=True)
     result = Solver(model, make_planner(topk, engine, fd_search), backend, SolveConfig(k=k, timeout=timeout, seed=seed),
                     progress).solve(task)
-    write_problem_pddl(result.domain, result.problem, out / "problem.pddl")
+    if result.problem is not None:  # None: the goal could not be said in the model's relations
+        write_problem_pddl(result.domain, result.problem, out / "problem.pddl")
     write_atomic(out / "plan.txt", "".join(op.pddl() + "\n" for op in result.plan))
     if result.trajectory is not None and result.status == "solved":
         write_atomic(out / "trajectory.npz", result.trajectory.to_npz_bytes())

@@ -29,7 +29,7 @@ from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.registry import BACKENDS
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
-from lamp_pddl.solve.goals import transcribe
+from lamp_pddl.solve.goals import GoalTranscriptionError, transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
@@ -97,7 +97,11 @@ class Solver:
         backend.load(task.scene)
         backend.set_state(task.initial)
         n_objects = len(physical_objects(task.scene))
-        view, domain, problem, unreachable = task_problem(self.model, task, backend, cfg.seed)
+        try:
+            view, domain, problem, unreachable = task_problem(self.model, task, backend, cfg.seed)
+        except GoalTranscriptionError as exc:  # the model cannot say the goal: no plan of it can reach it
+            times["abstraction"] = times["total"] = time.monotonic() - t0
+            return SolveResult("unsolvable", n_objects, times=times, detail=f"goal not expressible in the model: {exc}")
         times["abstraction"] = time.monotonic() - t0
         result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem,
                              dropped_goals=tuple(f"({p} {' '.join(args)})" for p, args in unreachable))
