@@ -212,11 +212,17 @@ def features_to_pose(secondary: LearnerObject, feats: np.ndarray, rng: np.random
         axis[:, k] = 1.0
         r = r @ quat_to_matrix(quat_from_axis_angle(axis, spin))
     else:
-        c0 = feats[:, 3:6] / np.linalg.norm(feats[:, 3:6], axis=1, keepdims=True)
-        c1 = feats[:, 6:9] - np.sum(feats[:, 6:9] * c0, axis=1, keepdims=True) * c0
-        c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
-        r = np.stack([c0, c1, cross3(c0, c1)], axis=-1)
+        r = column_rotations(feats[:, 3:9])
     return pos, matrix_to_quat(r)
+
+
+def column_rotations(rot: np.ndarray) -> np.ndarray:
+    """``(n, 3, 3)`` rotation matrices of ``(n, 6)`` rotation features (two matrix columns,
+    made orthonormal again: a sampled feature is not exactly one)."""
+    c0 = rot[:, 0:3] / np.linalg.norm(rot[:, 0:3], axis=1, keepdims=True)
+    c1 = rot[:, 3:6] - np.sum(rot[:, 3:6] * c0, axis=1, keepdims=True) * c0
+    c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
+    return np.stack([c0, c1, cross3(c0, c1)], axis=-1)
 
 
 def unfold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray, rng: np.random.Generator

@@ -39,7 +39,7 @@ from lamp_pddl.errors import LampError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.learn.relations import Atom, relation_name
-from lamp_pddl.learn.relposes import features_to_pose
+from lamp_pddl.learn.relposes import column_rotations, features_to_pose
 from lamp_pddl.learn.samples import demo_pair_features, nearest_static_mask
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
@@ -134,10 +134,7 @@ def _rotation_frames(x: np.ndarray) -> np.ndarray:
     unit axes of ``(n, 3)`` ones (a body with continuous symmetry)."""
     if x.shape[1] == 3:
         return x / np.linalg.norm(x, axis=1, keepdims=True)
-    c0 = x[:, :3] / np.linalg.norm(x[:, :3], axis=1, keepdims=True)
-    c1 = x[:, 3:6] - np.sum(x[:, 3:6] * c0, axis=1, keepdims=True) * c0
-    c1 /= np.linalg.norm(c1, axis=1, keepdims=True)
-    return np.stack([c0, c1, np.cross(c0, c1)], axis=-1)
+    return column_rotations(x)
 
 
 def _rotation_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
