@@ -91,6 +91,15 @@ def goal_configuration(task: Task) -> tuple[WorldState, set[str]]:
     raise TypeError(goal)
 
 
+def goal_poses(task: Task) -> dict[str, Pose]:
+    """Each goal object's pose in the goal configuration (structure and pose goals; a region
+    goal names no pose): the refiner offers it as a placement (:mod:`lamp_pddl.solve.goalposes`)."""
+    if not isinstance(task.goal, (StructureGoal, PoseGoal)):
+        return {}
+    state, used = goal_configuration(task)
+    return {name: state.poses[name] for name in sorted(used, key=natural_key)}
+
+
 def transcribe(view: TaskView, task: Task, links: dict[str, Pose], rng: np.random.Generator,
                n_samples: int = 200) -> frozenset[Atom]:
     atoms = _transcribe(view, task, links, rng, n_samples)

@@ -119,7 +119,7 @@ class MobileReach:
         its candidate list (one sample's spins come together), those whose predicted effects
         hold but for the base's relations; None when ``after`` is no arm move. Placements
         relative to bodies that stay put do not depend on where the base stands."""
-        kind, targets = self._plan_step(after, state)
+        kind, targets = self._plan_step(after, state, goal_first=bool(self.goal_poses))
         if kind != "move":
             return None
         spread = targets[:: max(1, len(targets) // self.cfg.lookahead_scan)][: self.cfg.lookahead_scan]

@@ -44,6 +44,7 @@ from lamp_pddl.geometry import Pose
 from lamp_pddl.learn.objects import MOVABLE
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.goalposes import GoalPoses
 from lamp_pddl.solve.motions import Motions, Segment
 from lamp_pddl.solve.predict import EffectPredictor
 from lamp_pddl.solve.reach import MobileReach
@@ -81,6 +82,8 @@ class RefineConfig:
     """Fresh tries of a step whose result leaves the rest of the plan inapplicable, before the
     divergence goes to the solver to replan: where the base stands after a whole-body placement
     is a sample too, and another one often keeps what later steps need."""
+    goal_lift: float = 0.001
+    """Height (m) above a goal pose at which a goal object is offered it (:mod:`~lamp_pddl.solve.goalposes`)."""
     deadline: float | None = None
     """``time.monotonic()`` after which refinement gives up (set by the solver)."""
     seed: int = 0
@@ -96,12 +99,16 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
-    def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig()):
+class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
+    def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig(),
+                 goal_poses: dict[str, Pose] | None = None):
         self.backend = backend
         self.view = view
         self.cfg = cfg
         self.stats = RefineStats()
+        self.goal_poses = dict(goal_poses or {})
+        """Goal object -> its pose in the task's goal configuration (:mod:`~lamp_pddl.solve.goalposes`)."""
+        self._goal_offered: dict = {}
         self.rng = np.random.default_rng(cfg.seed)
         self.gripper = backend.grippers[0]
         self.divergence: tuple[int, list[Segment], WorldState] | None = None
@@ -139,6 +146,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         self.divergence = None
         self.observed = None
         self.blocked = None
+        self._goal_offered = {}
         self.first_failed = False
         n = len(plan)
         states = [start]
@@ -268,7 +276,7 @@ class Refiner(TargetSampler, Motions, MobileReach, EffectPredictor):
         base_keep = {a for a in keep if self._is_base(a[1][0]) and (
             len(a[1]) == 1 or (len(a[1]) == 2 and a[1][1] not in (self.gripper, held)))}
         try:
-            kind, target = self._plan_step(step, state, keep)
+            kind, target = self._plan_step(step, state, keep, goal_first=self._goal_offer(step, state))
             # an arm move need not keep them (see above), but a pose that does is tried first:
             # an approach to the can that leaves the hand "at the table" spares the grasp after
             # it, which needs that, a replan (Cafe: every sample of one approach lost it)

@@ -29,7 +29,7 @@ from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.registry import BACKENDS
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
-from lamp_pddl.solve.goals import GoalTranscriptionError, transcribe
+from lamp_pddl.solve.goals import GoalTranscriptionError, goal_poses, transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
@@ -108,7 +108,7 @@ class Solver:
         robot_types = {o.type for o in view.objects if o.role == ROBOT}
         domain, result.unrealizable = drop_unrealizable(domain, robot_types, holding_relations(self.model))
         refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
-                                                          "seed": cfg.seed}))
+                                                          "seed": cfg.seed}), goal_poses=goal_poses(task))
         self.progress.result, self.progress.refiner = result, refiner
         order = relaxation_order(self.model, domain)
         learned_resets = any(op.resets for op in domain.operators)

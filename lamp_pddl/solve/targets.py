@@ -33,12 +33,13 @@ class TargetSampler:
             return None
         return regions[k - 1]
 
-    def _plan_step(self, step, state: WorldState, keep: set = frozenset()):
+    def _plan_step(self, step, state: WorldState, keep: set = frozenset(), goal_first: bool = False):
         """What the step does: grasp, release, a drive or an arm move, with candidate targets.
 
         Candidates come from every region the step must reach (and, for a drive, every base
         region it must keep, such as "the can is still in reach"), interleaved so that each
         region's samples are tried early; :meth:`_predicted_many` keeps those in the intersection.
+        ``goal_first``: a placement of a goal object tries its goal pose first (:mod:`~lamp_pddl.solve.goalposes`).
         """
         held = state.held.get(self.gripper)
         body = self._body
@@ -87,7 +88,7 @@ class TargetSampler:
                                 + ([self._base_leave_targets(state)] if leaves else []))
             if poses:
                 return "drive", poses
-        moves = [self._region_targets(a, b, r, state, held) for a, b, r in region_atoms
+        moves = [self._region_targets(a, b, r, state, held, goal_first) for a, b, r in region_atoms
                  if not (self._is_base(a) and b not in (self.gripper, held))]
         if region_atoms:  # the step must reach a region (no usable sample: an empty list)
             return "move", _interleave(moves)
@@ -114,7 +115,8 @@ class TargetSampler:
         pos, quat = unfold_primary(oa, pos, quat, self.rng)
         return [Pose.normalized(p, q) for p, q in zip(pos, quat)]
 
-    def _region_targets(self, a: str, b: str, region, state: WorldState, held: str | None) -> list[Pose]:
+    def _region_targets(self, a: str, b: str, region, state: WorldState, held: str | None,
+                        goal_first: bool = False) -> list[Pose]:
         """Gripper poses realising ``b``'s pose relative to ``a`` in ``region``, best first."""
         links = self._links(state)
         world = {**state.poses, **links, **{f.name: f.pose for f in self.view.scene.fixed}}
@@ -134,7 +136,9 @@ class TargetSampler:
             rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
             poses = [world[a] @ rel for rel in rels]
             inside = self._overlapping(b, poses, world)
-            return self._placements(b, [p for p, bad in zip(poses, inside) if not bad][: self.cfg.placements], grasp, g)
+            first = self._goal_candidates(b, a, world) if goal_first else []
+            return self._placements(b, first, grasp, g) + \
+                self._placements(b, [p for p, bad in zip(poses, inside) if not bad][: self.cfg.placements], grasp, g)
         if held is not None and a == held and self._stays(b, held):
             # b's frame in a sample is one of b's equivalent frames: each of them puts the held
             # body elsewhere around b (a leg on a cross plank's top, or under it). Those inside
@@ -145,7 +149,9 @@ class TargetSampler:
             turns = self._symmetries(b)
             poses = [world[b] @ h @ rel.inverse() for rel in self._sample_relative(a, b, region, n) for h in turns]
             inside = self._overlapping(a, poses, world)
-            return self._placements(a, [p for p, bad in zip(poses, inside) if not bad], grasp, g)
+            first = self._goal_candidates(a, b, world) if goal_first else []
+            return self._placements(a, first, grasp, g) + \
+                self._placements(a, [p for p, bad in zip(poses, inside) if not bad], grasp, g)
         return []
 
     def _grasp_targets(self, step, obj: str, state: WorldState) -> list[Pose]:
