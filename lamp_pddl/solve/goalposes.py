@@ -10,9 +10,9 @@ goal-directed TAMP samplers do (a goal pose is a sample of the goal stream): the
 still has to pass the same checks as every region sample (the step's predicted effects, IK,
 collisions, a planned motion), so it is taken only where the learned model accepts it.
 
-Two candidates per placement, both raised by ``lift`` (the demonstrators released 1 mm above a
-support; a body exactly touching its support would be in contact, which the collision checks
-count as a collision):
+Two candidates per placement, both raised by ``lift`` (a slot's nominal pose touches the body
+under it; the demonstrators released 1 mm above a support, which is what the learned regions
+saw, and the goal check allows 1 cm):
 
 * the goal pose itself (what the goal check measures), and
 * the goal pose relative to the reference body where it stands now, if the reference is a goal

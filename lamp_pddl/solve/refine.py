@@ -120,6 +120,8 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
         sake (not out of time, and no later step reached)."""
         self.at = (0, 0)
         """(index, plan length) of the step being refined, for a progress display."""
+        self.furthest = 0
+        """The furthest step the last refinement reached (steps before it were refined at least once)."""
         self.blocked = None
         """The plan step that cannot follow its predecessor (:mod:`lamp_pddl.solve.blocked`):
         every try of the predecessor had samples with its own effects, none with this step's."""
@@ -142,7 +144,7 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
         successor would resample the same prefix; a plan stuck on one step is dropped as soon."""
         self._deadline = deadline if deadline is not None else self.cfg.deadline
         self._stall, self._progress_at = stall, time.monotonic()
-        furthest = 0
+        furthest = self.furthest = 0
         self.divergence = None
         self.observed = None
         self.blocked = None
@@ -212,6 +214,7 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
             i += 1
             if i > furthest:
                 furthest, self._progress_at = i, time.monotonic()
+                self.furthest = furthest
         return segments
 
     def _out_of_time(self) -> bool:

@@ -21,6 +21,8 @@ class SolveResult:
     n_objects: int
     plan: list = field(default_factory=list)
     plans_tried: int = 0
+    plans_skipped: int = 0
+    """Top-k plans not refined: they began with a prefix refinement had failed on twice (:mod:`lamp_pddl.solve.prefixes`)."""
     replans: int = 0
     samples: int = 0
     relaxed: tuple[str, ...] = ()
@@ -46,7 +48,7 @@ class SolveResult:
     def to_json(self) -> dict[str, Any]:
         return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
                 "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
-                "plans_tried": self.plans_tried, "replans": self.replans, "samples": self.samples,
+                "plans_tried": self.plans_tried, "plans_skipped": self.plans_skipped, "replans": self.replans, "samples": self.samples,
                 "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
                 "unrealizable_actions": list(self.unrealizable),

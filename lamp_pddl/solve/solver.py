@@ -31,6 +31,7 @@ from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.goals import GoalTranscriptionError, goal_poses, transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
+from lamp_pddl.solve.prefixes import FailedPrefixes
 from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
@@ -142,6 +143,7 @@ class Solver:
                     continue
             t = time.monotonic()
             tried: set[tuple[str, ...]] = set()
+            failed = FailedPrefixes()  # per planning model: a repair changes what a plan needs
             try:
                 for plan in _after(first, lambda: self.planner.plans(planning_domain, bound, cfg.k,
                                                                      max(1.0, deadline - time.monotonic()))):
@@ -154,6 +156,11 @@ class Solver:
                     if _seen(tried, plan):
                         t = time.monotonic()
                         continue
+                    steps_pddl = tuple(op.pddl() for op in plan)
+                    if failed.exhausted(steps_pddl):  # its start failed twice already (prefixes.py)
+                        result.plans_skipped += 1
+                        t = time.monotonic()
+                        continue
                     found_any = True
                     result.plans_tried += 1
                     t = time.monotonic()
@@ -164,6 +171,8 @@ class Solver:
                     share = (deadline - t) * max(1.0 / max(1, cfg.k - result.plans_tried + 1), cfg.min_plan_share)
                     ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share, learned_resets)
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
+                    if done is None and ctx.failed_at is not None and time.monotonic() <= deadline:
+                        failed.record(steps_pddl, ctx.failed_at)
                     self.progress.phase = "task planning"
                     times["refinement"] += time.monotonic() - t
                     result.samples = refiner.stats.samples
@@ -212,6 +221,9 @@ class Solver:
         counter" in the model after it went to a table, and the plan never puts it back."""
         self.progress.phase = "refining"
         segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
+        if depth == 0:  # failed on its own: neither diverged nor blocked (prefixes.py)
+            ctx.failed_at = ctx.refiner.furthest if segments is None and ctx.refiner.divergence is None \
+                and ctx.refiner.blocked is None else None
         if segments is None and ctx.refiner.first_failed:
             ctx.dead_start = (start, plan[0])
         if segments is not None:
@@ -352,6 +364,8 @@ class _Context:
     blocked: list = field(default_factory=list)
     """Ground steps refinement showed cannot follow their predecessor (:mod:`lamp_pddl.solve.blocked`)."""
     dead_start: tuple | None = None
+    failed_at: int | None = None
+    """The furthest step of the top-level plan whose refinement just failed on its own (see :meth:`Solver._refine`)."""
     """(state, step) of the last refinement that failed at its first step (see :meth:`Solver._refine`)."""
 
 
