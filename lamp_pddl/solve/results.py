@@ -48,7 +48,8 @@ class SolveResult:
     def to_json(self) -> dict[str, Any]:
         return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
                 "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
-                "plans_tried": self.plans_tried, "plans_skipped": self.plans_skipped, "replans": self.replans, "samples": self.samples,
+                "plans_tried": self.plans_tried, "plans_skipped": self.plans_skipped, "replans": self.replans,
+                "samples": self.samples,
                 "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
                 "unrealizable_actions": list(self.unrealizable),

@@ -364,9 +364,9 @@ class _Context:
     blocked: list = field(default_factory=list)
     """Ground steps refinement showed cannot follow their predecessor (:mod:`lamp_pddl.solve.blocked`)."""
     dead_start: tuple | None = None
+    """(state, step) of the last refinement that failed at its first step (see :meth:`Solver._refine`)."""
     failed_at: int | None = None
     """The furthest step of the top-level plan whose refinement just failed on its own (see :meth:`Solver._refine`)."""
-    """(state, step) of the last refinement that failed at its first step (see :meth:`Solver._refine`)."""
 
 
 def _after(first, plans):
