@@ -48,6 +48,7 @@ from lamp_pddl.solve.goalposes import GoalPoses
 from lamp_pddl.solve.motions import Motions, Segment
 from lamp_pddl.solve.predict import EffectPredictor
 from lamp_pddl.solve.reach import MobileReach
+from lamp_pddl.solve.regrasp import RegraspReach
 from lamp_pddl.solve.repair import liftable, reset_atoms
 from lamp_pddl.solve.targets import TargetSampler
 
@@ -99,7 +100,7 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
+class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, EffectPredictor):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig(),
                  goal_poses: dict[str, Pose] | None = None):
         self.backend = backend
@@ -110,6 +111,7 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
         """Goal object -> its pose in the task's goal configuration (:mod:`~lamp_pddl.solve.goalposes`)."""
         self._goal_offered: dict = {}
         self.rng = np.random.default_rng(cfg.seed)
+        self._ahead_rng = np.random.default_rng([cfg.seed, 1])  # the regrasp look-ahead's own stream
         self.gripper = backend.grippers[0]
         self.divergence: tuple[int, list[Segment], WorldState] | None = None
         self.observed: tuple | None = None
@@ -185,7 +187,7 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
             self._samples_nothing = False
             seg = self._attempt(plan[i], states[i], later[i],
                                 self._release_adds(plan[i + 1], states[i]) if i + 1 < n else None,
-                                self._look_ahead(plan, i, states[i]))
+                                self._look_ahead(plan, i, states[i]), self._regrasp_after(plan, i, states[i]))
             if seg is None:
                 blocked[i] += self._then[0] > 0 and self._then[1] == 0
                 if self._samples_nothing:  # a failed release fails alike on every try: back up now
@@ -260,10 +262,11 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
 
     # ------------------------------------------------------------------ one try
     def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set | None = None,
-                 after=None) -> Segment | None:
+                 after=None, regrasp=None) -> Segment | None:
         """One try at ``step``; ``then``: what a release right after it must add (see
         :meth:`_predicted_many`); ``after``: the later step a drive looks ahead to
-        (:meth:`~lamp_pddl.solve.reach.MobileReach._look_ahead`)."""
+        (:meth:`~lamp_pddl.solve.reach.MobileReach._look_ahead`); ``regrasp``: the later approach
+        to the body a placement puts down (:mod:`~lamp_pddl.solve.regrasp`)."""
         self.backend.set_state(state)
         # what the model predicts a drive leaves alone and a later step needs must survive it (a
         # drive to the table that loses the can from reach would break the pick after it). Only
@@ -296,7 +299,10 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, EffectPredictor):
                 seg = self._snapshot()
             else:
                 seg = None
-                for pose in self._ordered(step, state, target, kind, keep, then, after, prefer):
+                poses = self._ordered(step, state, target, kind, keep, then, after, prefer)
+                if kind == "move" and regrasp is not None:
+                    poses = self._regrasp_first(poses, state, regrasp)
+                for pose in poses:
                     if self._out_of_time():
                         return None
                     seg = self._drive(pose) if kind == "drive" else self._move(pose)

@@ -109,10 +109,11 @@ class TargetSampler:
             out += [q for q in poses if _upright(q)]
         return out
 
-    def _sample_relative(self, a: str, b: str, region, n: int) -> list[Pose]:
+    def _sample_relative(self, a: str, b: str, region, n: int, rng=None) -> list[Pose]:
+        rng = self.rng if rng is None else rng
         oa, ob = self.view.objects[self.view.index(a)], self.view.objects[self.view.index(b)]
-        pos, quat = features_to_pose(ob, region.sample(n, self.rng), self.rng)
-        pos, quat = unfold_primary(oa, pos, quat, self.rng)
+        pos, quat = features_to_pose(ob, region.sample(n, rng), rng)
+        pos, quat = unfold_primary(oa, pos, quat, rng)
         return [Pose.normalized(p, q) for p, q in zip(pos, quat)]
 
     def _region_targets(self, a: str, b: str, region, state: WorldState, held: str | None,
