@@ -10,9 +10,11 @@ backtracking to the placement has to pass the release and the retreat first.
 
 So a placement whose body the plan lets go and grasps again (before anything else moves it)
 looks ahead, as a drive looks ahead to the arm move after it (:mod:`~lamp_pddl.solve.reach`):
-of its first ``lookahead_candidates`` targets, those from which arm IK reaches one of the later
-grasp's hand poses, collision-free with the body where the target leaves it, go first; the
-others follow in the sampler's order, so nothing is lost to a missed IK solution. The grasp's
+its targets from which arm IK reaches one of the later grasp's hand poses, collision-free with
+the body where the target leaves it, go first; the others follow, in the sampler's order, only
+after all of those (a short IK search may miss a solution, but a target put first that cannot
+be taken again costs the whole backtrack: with only the first 24 targets checked, the others
+came next, and a leg stood at the far edge again in expert Keva ``two_pi_6``). The grasp's
 hand poses are samples of the holding regions the grasp step names (else of every holding
 region of the pair, as :meth:`~lamp_pddl.solve.targets.TargetSampler._grasp_targets` does).
 
@@ -76,7 +78,7 @@ class RegraspReach:
 
     def _regrasp_first(self, poses: Iterable[Pose], state: WorldState, regrasp) -> Iterator[Pose]:
         """``poses`` (targets of the hand carrying the held body) with those from which the grasp
-        of ``regrasp`` is reachable first, within the first ``lookahead_candidates``."""
+        of ``regrasp`` is reachable first; the others after all of them, in their order."""
         _, regions = regrasp
         held = state.held[self.gripper]
         grasp = self._links(state)[self.gripper].inverse() @ state.poses[held]
@@ -86,18 +88,17 @@ class RegraspReach:
         ahead = [h @ rel.inverse() for r in regions
                  for rel in self._sample_relative(self.gripper, held, r, self.cfg.lookahead_targets, rng)
                  for h in turns]
+        verdicts: dict[tuple, bool] = {}
         deferred: list[Pose] = []
-        checked = 0
         for pose in poses:
-            if checked >= self.cfg.lookahead_candidates:
-                yield from deferred
-                deferred = []
-                yield pose
-                continue
-            checked += 1
-            reached = self._reaches_again(state, held, pose @ grasp, ahead, rng)
-            self.backend.set_state(state)  # as the caller left it (not in a ``finally``: a caller
-            if reached:                    # done with a pose leaves this suspended, then drops it)
+            put = pose @ grasp
+            # spins of one sample leave the body at one place, the same reach: checked once
+            key = tuple(int(v) for v in np.round(np.array(put.position) / self.cfg.regrasp_cell))
+            if key not in verdicts:
+                verdicts[key] = self._reaches_again(state, held, put, ahead, rng)
+                self.backend.set_state(state)  # as the caller left it (not in a ``finally``: a
+                # caller done with a pose leaves this generator suspended, then drops it)
+            if verdicts[key]:
                 yield pose
             else:
                 deferred.append(pose)

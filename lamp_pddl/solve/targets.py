@@ -3,8 +3,9 @@
 :class:`TargetSampler` is the half of the refiner that turns a ground action into a kind of
 motion (grasp, release, drive, arm move) and candidate poses, best first: region samples
 composed with the reference body's pose (the grasp transform kept while holding), spins of
-symmetric held objects, placements ranked by the room they leave, and "leave" targets for
-steps that only exit regions, and where a mobile base should stand to reach a target. It
+symmetric held objects, placements ranked by the room they leave (:mod:`~lamp_pddl.solve.room`),
+and "leave" targets for steps that only exit regions, and where a mobile base should stand to
+reach a target. It
 needs ``view``, ``cfg``, ``rng``, ``gripper``, ``backend``, ``_body``, ``_links``,
 ``_base_joints`` and ``_base_leave_targets`` from the class it is mixed into
 (:class:`~lamp_pddl.solve.refine.Refiner`).
@@ -18,9 +19,10 @@ from lamp_pddl.learn.objects import MOVABLE, ROBOT
 from lamp_pddl.learn.relations import relation_name
 from lamp_pddl.learn.relposes import features_to_pose, symmetry_group, unfold_primary
 from lamp_pddl.scene import WorldState
+from lamp_pddl.solve.room import RoomRanking
 
 
-class TargetSampler:
+class TargetSampler(RoomRanking):
     def _region_atom(self, name: str, a: str, b: str):
         """The learned region of relation ``name`` between bodies ``a`` and ``b`` (None for ``_0``/free/holding)."""
         if name.startswith(("free_", "holding_")) or name.endswith("_0"):
@@ -299,38 +301,6 @@ class TargetSampler:
                  for k in range(n)]
         return [rel @ t for rel in rels for t in turns]
 
-    def _overlapping(self, b: str, poses: list[Pose], world: dict[str, Pose]) -> np.ndarray:
-        """Per world pose of ``b``: would it overlap a body of its own type (centres closer than
-        its size)? One numpy pass over all poses and bodies (skips hopeless IK)."""
-        ob = self.view.objects[self.view.index(b)]
-        others = [world[o.name].position for o in self.view.objects
-                  if o.type == ob.type and o.name != b and o.name in world]
-        if not poses or not others:
-            return np.zeros(len(poses), dtype=bool)
-        d = np.array([p.position for p in poses])[:, None, :] - np.array(others)[None, :, :]
-        close = (np.hypot(d[..., 0], d[..., 1]) < 2 * ob.radius - 1e-3) & (np.abs(d[..., 2]) < 2 * ob.half_extents[2])
-        return close.any(axis=1)
-
-    def _rank_by_room(self, a: str, b: str, region, rels: list[Pose], world: dict[str, Pose]) -> list[Pose]:
-        """Placements of ``b`` relative to ``a``, most room left for further ``b``-type bodies first.
-
-        Room = how many more bodies fit after the placement: the region's own samples (probes)
-        farther than two radii from every body already there and from the candidate, packed
-        greedily from the region's rim inwards. Ties go to candidates nearer the rim.
-        """
-        ob = self.view.objects[self.view.index(b)]
-        ta_inv = world[a].inverse()
-        occupied = np.array([(ta_inv @ world[o.name]).position for o in self.view.objects
-                             if o.type == ob.type and o.name != b and o.name in world]).reshape(-1, 3)
-        probes = np.array([r.position for r in self._sample_relative(a, b, region, 192)])
-        centre = probes.mean(axis=0)
-        probes = probes[np.argsort(-np.linalg.norm(probes[:, :2] - centre[:2], axis=1))]
-        cands = np.array([r.position for r in rels]).reshape(-1, 3)
-        counts = room_counts(probes, occupied, cands, 2.0 * ob.radius, 2.0 * ob.half_extents[2])
-        scores = [(n, float(np.linalg.norm(c[:2] - centre[:2]))) for n, c in zip(counts, cands)]
-        order = sorted(range(len(rels)), key=lambda i: (-scores[i][0], -scores[i][1], i))
-        return [rels[i] for i in order]
-
     def _release_adds(self, step, state: WorldState) -> set | None:
         """The named add effects of ``step`` if it releases what the gripper holds in ``state``
         (None if it does not)."""
@@ -374,33 +344,6 @@ def _upright(pose: Pose, tolerance: float = 0.1) -> bool:
     x, y and yaw, so a sampled tilt of a few degrees is harmless, a turned-over pose is not)?"""
     x, y, _, _ = pose.quaternion
     return 1.0 - 2.0 * (x * x + y * y) > 1.0 - tolerance
-
-
-def room_counts(probes: np.ndarray, occupied: np.ndarray, candidates: np.ndarray, clear: float,
-                tall: float) -> list[int]:
-    """Per candidate position, how many more bodies fit among ``probes`` (in their order, each
-    kept when it overlaps neither the candidate, an ``occupied`` position nor a probe kept
-    before it). Two positions overlap when closer than ``clear`` in the plane and ``tall`` in
-    height. Greedy packing on bitsets: a candidate costs one step per body placed, not one
-    numpy pass per probe (0.3 s per Cafe placement's 256 candidates before)."""
-    def apart(p, q):  # (len(p), len(q)): True where p[i] and q[j] do not overlap
-        return (np.linalg.norm(p[:, None, :2] - q[None, :, :2], axis=-1) >= clear) | (
-            np.abs(p[:, None, 2] - q[None, :, 2]) >= tall)
-
-    def masks(rows):  # each boolean row as an int, bit i for column i
-        return [int.from_bytes(r.tobytes(), "little") for r in np.packbits(rows, axis=1, bitorder="little")]
-
-    probes, occupied, candidates = (np.asarray(x, float).reshape(-1, 3) for x in (probes, occupied, candidates))
-    base_free = apart(probes, occupied).all(axis=1)
-    clear_of = masks(apart(probes, probes))  # probe i clears its own bit too: it overlaps itself
-    out = []
-    for free in masks(apart(candidates, probes) & base_free[None, :]):
-        count = 0
-        while free:
-            count += 1
-            free &= clear_of[(free & -free).bit_length() - 1]
-        out.append(count)
-    return out
 
 
 def _interleave(lists: list[list]) -> list:

@@ -91,7 +91,14 @@ def test_placements_from_which_the_arm_reaches_the_body_again_go_first(staging):
     assert refiner.rng.bit_generator.state == main
     after = b.get_state()  # the checks leave the backend as they found it: the plank in the hand
     assert after.held == held.held and after.poses["plank1"].is_close(held.poses["plank1"], 1e-9, 1e-9)
-    b.set_state(held)
-    window = Refiner(b, view, type(refiner.cfg)(lookahead_candidates=0))  # beyond the window: the sampler's order
-    assert list(window._regrasp_first(iter(targets), held, regrasp)) == targets
+    # a spin of a target leaves the plank at the same place: one check for both
+    spun = far @ Pose.normalized((0.0, 0.0, 0.0), (0.7071, 0.0, 0.0, 0.7071)) @ grasp.inverse()  # about its length
+    checks = []
+    plain = Refiner._reaches_again
+    try:
+        Refiner._reaches_again = lambda self, *a: checks.append(a[2]) or plain(self, *a)
+        ordered = list(refiner._regrasp_first(iter([targets[0], spun, targets[1]]), held, regrasp))
+    finally:
+        Refiner._reaches_again = plain
+    assert ordered == [targets[1], targets[0], spun] and len(checks) == 2
     b.set_state(held)
