@@ -31,7 +31,7 @@ from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.goals import GoalTranscriptionError, goal_poses, transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
-from lamp_pddl.solve.prefixes import FailedPrefixes, RepeatedReplans
+from lamp_pddl.solve.prefixes import FailedPrefixes
 from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
@@ -248,9 +248,6 @@ class Solver:
                 ctx.domain = with_resets(ctx.domain, {step.name: new})
         done_plan = prefix_plan + list(plan[:len(done_segments)])
         _, now = self._abstraction(ctx, state)
-        if not ctx.replanned.admit((now.init, result.n_repairs)):
-            result.replans_skipped += 1  # replanned from this abstract state twice already (prefixes.py)
-            return None
         result.replans += 1
         self.progress.phase = "replanning"
         # first steps that no sample realised from this state: the replans from here leave them
@@ -370,8 +367,6 @@ class _Context:
     """(state, step) of the last refinement that failed at its first step (see :meth:`Solver._refine`)."""
     failed_at: int | None = None
     """The furthest step of the top-level plan whose refinement just failed on its own (see :meth:`Solver._refine`)."""
-    replanned: RepeatedReplans = field(default_factory=RepeatedReplans)
-    """Replans made so far from each abstract state in this top-level refinement (prefixes.py)."""
 
 
 def _after(first, plans):

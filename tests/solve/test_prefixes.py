@@ -1,4 +1,4 @@
-"""Failed plan prefixes and repeated replans: what failed twice from one start is not tried a third time."""
+"""Failed plan prefixes: a start refinement failed on twice is not refined a third time."""
 from lamp_pddl.solve.prefixes import FailedPrefixes
 
 
@@ -21,15 +21,3 @@ def test_getting_further_is_a_different_prefix():
     assert not failed.exhausted(("s1", "s5"))
     failed.record(("s1", "s6"), 0)
     assert failed.exhausted(("s1", "s5"))
-
-
-def test_a_refinement_replans_from_one_abstract_state_at_most_twice():
-    from lamp_pddl.solve.prefixes import RepeatedReplans
-
-    seen = RepeatedReplans()
-    state, other = frozenset({("at", ("a", "t"))}), frozenset({("at", ("a", "s"))})
-    assert seen.admit(state) and seen.admit(state)  # a second try: samples are luck
-    assert not seen.admit(state) and not seen.admit(state)
-    assert seen.admit(other)  # from another abstract state it is another search
-    assert seen.admit((state, 1))  # as after a repair (the solver adds the repair count)
-    assert RepeatedReplans(limit=1).admit(state)
