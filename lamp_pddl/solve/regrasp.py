@@ -23,7 +23,8 @@ tries exactly the samples it tried without it. Only for a fixed base: a mobile r
 a body before it takes it, so where the body stands does not decide the reach.
 
 Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses its backend, cfg, view, gripper,
-``_ahead_rng``, ``_body``, ``_region_atom``, ``_sample_relative``, ``_symmetries``, ``_links`` and ``_base_joints``).
+``_ahead_rng``, ``_body``, ``_region_atom``, ``_sample_relative``, ``_symmetries``, ``_links``
+and ``_base_joints``).
 """
 from __future__ import annotations
 
