@@ -38,17 +38,15 @@ def cafe_two_cans(folder, files: dict):
     return b, view, task, domain, problem
 
 
-def packing_scene(model, cans: int):
-    """Packing test task ``cans`` (layout 0) seen through ``model`` with a region goal:
+def task_scene(model, task):
+    """``task`` loaded on a real backend and seen through ``model``, its goal transcribed:
     ``(backend, view, task, domain, problem, step)``; ``step(name, *objects)`` grounds an operator."""
     import numpy as np
 
-    from lamp_pddl.domains import get_domain
     from lamp_pddl.registry import create_backend
     from lamp_pddl.solve.abstraction import TaskView
     from lamp_pddl.solve.goals import transcribe
 
-    task = get_domain("packing").test_task(cans, 0)
     b = create_backend()
     b.load(task.scene)
     view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
@@ -61,6 +59,13 @@ def packing_scene(model, cans: int):
         return domain.operator_named(name).ground([objs[a] for a in args], domain.types)
 
     return b, view, task, domain, problem, step
+
+
+def packing_scene(model, cans: int):
+    """Packing test task ``cans`` (layout 0) seen through ``model`` with a region goal (:func:`task_scene`)."""
+    from lamp_pddl.domains import get_domain
+
+    return task_scene(model, get_domain("packing").test_task(cans, 0))
 
 
 CAFE_EXPERT = {

@@ -11,24 +11,12 @@ def staging():
     ``step(name, *objects)`` grounding the expert's operators."""
     from lamp_pddl.domains import get_domain
     from lamp_pddl.expert import load_any_model
-    from lamp_pddl.registry import create_backend
     from lamp_pddl.scene import WorldState
-    from lamp_pddl.solve.abstraction import TaskView
-    from lamp_pddl.solve.goals import transcribe
 
-    model = load_any_model("expert:keva")
-    task = get_domain("keva").test_task("single_pi_3")
-    b = create_backend()
-    b.load(task.scene)
-    view = TaskView.create(model, task.scene, b.link_frames, b.grippers)
+    from hand_models import task_scene
+
+    b, view, task, _, _, step = task_scene(load_any_model("expert:keva"), get_domain("keva").test_task("single_pi_3"))
     links = b.forward_kinematics(np.array(task.initial.joints))
-    domain, problem = view.problem("t", view.abstract(task.initial, links),
-                                   transcribe(view, task, links, np.random.default_rng(0)))
-    objs = {o.name: o for o in problem.all_objects}
-
-    def step(name, *args):
-        return domain.operator_named(name).ground([objs[a] for a in args], domain.types)
-
     hand = links[b.grippers[0]]
     grasp = Pose.normalized((0.03, 0.0, 0.021), (0.0, 0.0, 0.0, 1.0))  # the plank in the hand's frame
     held = WorldState({**task.initial.poses, "plank1": hand @ grasp}, task.initial.joints, {b.grippers[0]: "plank1"})
