@@ -9,6 +9,7 @@ whole-body IK); the free-flying gripper is solved in closed form.
 """
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import numpy as np
@@ -39,17 +40,38 @@ def _random_start(robot: RobotModel, target: pin.SE3, rng: np.random.Generator,
 def _descend(robot: RobotModel, data: pin.Data, fid: int, target: pin.SE3, q0: np.ndarray,
              cfg: IKConfig, lower: np.ndarray, upper: np.ndarray,
              mask: np.ndarray | None = None) -> tuple[np.ndarray, float, float]:
-    """One damped (Levenberg-Marquardt style) descent; gives up early when it stalls."""
+    """One damped (Levenberg-Marquardt style) descent; gives up early when it stalls.
+
+    It is the innermost loop of refinement (thousands of descents per solve), so each
+    iteration does one kinematics pass (``computeJointJacobians`` also places the joints)
+    and scalar arithmetic in plain Python rather than numpy calls on 3-vectors.
+    """
     model = robot.model
     qp = robot.to_pin(q0)
+    planar = robot.planar_base
+    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+    # Clip in Pinocchio's coordinates, in place. A planar base's (cos, sin) pair needs no clip
+    # when its yaw may take any angle, and keeps the seed's values when the yaw is frozen (a
+    # masked base; integrating a zero velocity leaves it as it is). Only a yaw range in between
+    # sends the configuration through yaw and back at every step.
+    pin_clip = not planar or (lower[2] <= -np.pi and upper[2] >= np.pi) or lower[2] == upper[2]
+    if pin_clip:
+        lo_p, hi_p = lower, upper
+        if planar:
+            frozen = lower[2] == upper[2] and not (lower[2] <= -np.pi and upper[2] >= np.pi)
+            c_lo, s_lo = (qp[2], qp[3]) if frozen else (-1.0, -1.0)
+            c_hi, s_hi = (qp[2], qp[3]) if frozen else (1.0, 1.0)
+            lo_p = np.concatenate([lower[:2], [c_lo, s_lo], lower[3:]])
+            hi_p = np.concatenate([upper[:2], [c_hi, s_hi], upper[3:]])
     eye = np.eye(6)
     ep = er = np.inf
     checkpoint = np.inf
     for it in range(cfg.max_iterations):
-        pin.forwardKinematics(model, data, qp)
+        pin.computeJointJacobians(model, data, qp)
         iMd = pin.updateFramePlacement(model, data, fid).actInv(target)
         err = pin.log6(iMd).vector
-        ep, er = float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
+        e0, e1, e2, e3, e4, e5 = err.tolist()
+        ep, er = math.sqrt(e0 * e0 + e1 * e1 + e2 * e2), math.sqrt(e3 * e3 + e4 * e4 + e5 * e5)
         if ep < cfg.position_tolerance and er < cfg.rotation_tolerance:
             break
         total = ep + 0.1 * er
@@ -57,15 +79,18 @@ def _descend(robot: RobotModel, data: pin.Data, fid: int, target: pin.SE3, q0: n
             if total > 0.5 * checkpoint:  # not halved in 10 steps: a joint-limit local minimum
                 break
             checkpoint = total
-        J = pin.Jlog6(iMd.inverse()) @ pin.computeFrameJacobian(model, data, qp, fid, pin.LOCAL)
+        J = pin.Jlog6(iMd.inverse()) @ pin.getFrameJacobian(model, data, fid, pin.LOCAL)
         if mask is not None:  # every robot here has one velocity per configuration coordinate
             J = J * mask
-        v = J.T @ np.linalg.solve(J @ J.T + (cfg.damping + 1e-3 * float(err @ err)) * eye, err)
-        norm = np.linalg.norm(v)
+        v = J.T @ np.linalg.solve(J @ J.T + (cfg.damping + 1e-3 * (ep * ep + er * er)) * eye, err)
+        norm = math.sqrt(float(v @ v))
         if norm > 1.0:
             v *= 1.0 / norm
         qp = pin.integrate(model, qp, cfg.step * v)
-        qp = robot.to_pin(np.clip(robot.from_pin(qp), lower, upper))
+        if pin_clip:
+            np.clip(qp, lo_p, hi_p, out=qp)
+        else:
+            qp = robot.to_pin(np.clip(robot.from_pin(qp), lower, upper))
     return robot.from_pin(qp), ep, er
 
 

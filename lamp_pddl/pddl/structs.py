@@ -361,13 +361,33 @@ class GroundOperator:
     def name(self) -> str:
         return self.operator.name
 
+    @cached_property
+    def _resets_by_name(self) -> dict:
+        """The resets by their predicate's name: :meth:`reset_atoms` looks at each atom once."""
+        by_name: dict = {}
+        for r in self.resets:
+            by_name.setdefault(r[0].name, []).append(r)
+        return by_name
+
     def reset_atoms(self, state) -> tuple[frozenset[GroundAtom], frozenset[GroundAtom]]:
-        """What the resets delete and add in ``state`` (conditions read in the state before)."""
+        """What the resets delete and add in ``state`` (conditions read in the state before).
+
+        Plan reduction and the refiner's abstract simulation apply steps hundreds of thousands
+        of times on states of hundreds of atoms, so atoms are screened by predicate name before
+        the (dataclass) equality that decides.
+        """
+        if not self.resets:
+            return frozenset(), frozenset()
+        by_name = self._resets_by_name
         gone, new = set(), set()
-        for pred, none, obj, pos, spared, unless in self.resets:
-            for a in state:
-                if a.predicate == pred and a.objects[pos] == obj and a.objects[1 - pos] not in spared \
-                        and not any(GroundAtom(p, (g, a.objects[1 - pos])) in state for p, g in unless):
+        for a in state:
+            resets = by_name.get(a.predicate.name)
+            if resets is None:
+                continue
+            for pred, none, obj, pos, spared, unless in resets:
+                other = a.objects[1 - pos]
+                if a.predicate == pred and a.objects[pos] == obj and other not in spared \
+                        and not any(GroundAtom(p, (g, other)) in state for p, g in unless):
                     gone.add(a)
                     new.add(GroundAtom(none, a.objects))
         return frozenset(gone), frozenset(new)

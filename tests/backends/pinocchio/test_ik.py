@@ -71,3 +71,26 @@ def test_ik_is_reproducible(make_backend):
     q1 = b.inverse_kinematics("gripper", target, config=IKConfig(seed=5))
     q2 = b.inverse_kinematics("gripper", target, config=IKConfig(seed=5))
     np.testing.assert_array_equal(q1, q2)
+
+
+def test_tiago_yaw_limits_hold_whether_free_partial_or_frozen(make_backend):
+    """The descent clips a planar base's (cos, sin) pair only where the yaw range allows it
+    (``_descend``): a partial range still goes through the yaw, a frozen one keeps it exactly."""
+    from lamp_pddl.backends.pinocchio.ik import solve_ik
+
+    b = make_backend("tiago", wall=False)
+    lo, hi = b.joint_limits
+    cfg = IKConfig(collision_free=False, seed=3)
+    target = Pose((0.0, 0.9, 0.85), TOP_DOWN)  # to the robot's left: a free base turns towards it
+    free = solve_ik(b.robot, "gripper", target, None, cfg, lo, hi)
+    assert b.forward_kinematics(free, ["gripper"])["gripper"].distance(target)[0] < 1e-3
+    for y_lo, y_hi in ((-0.3, 0.3), (0.2, 0.2)):
+        lo2, hi2 = lo.copy(), hi.copy()
+        lo2[2], hi2[2] = y_lo, y_hi
+        try:
+            q = solve_ik(b.robot, "gripper", target, None, cfg, lo2, hi2)
+        except IKFailure as exc:
+            q = exc.best
+        assert y_lo - 1e-12 <= q[2] <= y_hi + 1e-12, (y_lo, y_hi, q[2])
+        if y_lo == y_hi:
+            assert q[2] == pytest.approx(0.2, abs=1e-15)
