@@ -5,6 +5,8 @@ up to ``k`` distinct plans as lists of :class:`~lamp_pddl.pddl.structs.GroundOpe
 registered by name in :data:`PLANNERS` (lazy imports, plus the ``lamp_pddl.planners`` entry-point
 group), so a user's own planner plugs in without touching lamp_pddl.
 
+* ``agenda``: a first plan built a few goal objects at a time (:mod:`lamp_pddl.solve.agenda`),
+  then ``oneshot``'s plans.
 * ``kstar``: K* top-k planning (``kstar-planner``, built on Fast Downward), run as a child
   process in its own session with a hard timeout that kills the whole process group.
 * ``oneshot``: any unified-planning oneshot engine (Fast Downward by default, with
@@ -320,6 +322,7 @@ class SymKPlanner:
 
 
 PLANNERS = Registry("lamp_pddl.planners", {
+    "agenda": "lamp_pddl.solve.agenda:GoalAgendaPlanner",
     "kstar": "lamp_pddl.solve.planners:KStarPlanner",
     "oneshot": "lamp_pddl.solve.planners:OneshotPlanner",
     "symk": "lamp_pddl.solve.planners:SymKPlanner",

@@ -22,10 +22,10 @@ from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver
 
 
 def make_planner(topk: str = "oneshot", engine: str = "fast-downward", fd_search: str = "lama-first-typed"):
-    """The plan generator ``topk``; ``oneshot`` runs ``engine`` (with ``fd_search`` when that
-    is Fast Downward, :data:`~lamp_pddl.solve.planners.FAST_DOWNWARD_SEARCHES`)."""
+    """The plan generator ``topk``; ``oneshot`` (and ``agenda``, through it) runs ``engine``
+    (with ``fd_search`` when that is Fast Downward, :data:`~lamp_pddl.solve.planners.FAST_DOWNWARD_SEARCHES`)."""
     cls = PLANNERS.get(topk)
-    return cls(engine, search=fd_search) if topk == "oneshot" else cls()
+    return cls(engine, search=fd_search) if topk in ("oneshot", "agenda") else cls()
 
 
 def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str = "fast-downward", k: int = 20,
@@ -43,7 +43,7 @@ def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str 
     if result.trajectory is not None and result.status == "solved":
         write_atomic(out / "trajectory.npz", result.trajectory.to_npz_bytes())
     planner = {"topk": topk, "engine": engine, "k": k}
-    if topk == "oneshot" and engine == "fast-downward":
+    if topk in ("oneshot", "agenda") and engine == "fast-downward":
         planner["fd_search"] = fd_search
     data = dict(result.to_json(), task=task.name, planner=planner, seed=seed,
                 code=code_digest())

@@ -292,7 +292,7 @@ def test_a_replan_whose_first_step_no_sample_realises_is_planned_again_without_i
             yield [fine]
 
     # the stand-in plans are not valid plans of the model: refined as they come
-    monkeypatch.setattr("lamp_pddl.solve.solver.reduce_plan", lambda plan, init, goal: list(plan))
+    monkeypatch.setattr("lamp_pddl.solve.replan.reduce_plan", lambda plan, init, goal: list(plan))
     refiner = FailsOnDead()
     solver = Solver(None, Plans(), config=SolveConfig(max_replans=1))
     met = type(problem)(problem.name, problem.domain, problem.objects, problem.init,

@@ -1,0 +1,195 @@
+"""Refinement with replanning: where the refined world leaves the model's prediction, plan again
+from the abstraction of what is really there.
+
+The :class:`~lamp_pddl.solve.solver.Solver` refines each top-level plan through
+:meth:`Replanning._refine`. A refinement that diverges (a step's real result makes the rest of
+the plan inapplicable in the learned abstraction), that shows a drive losing what later steps
+need (a side effect the solver repairs into the action, :mod:`lamp_pddl.solve.repair`), or whose
+refined end misses the goal, is continued by a replan from the abstraction of the state reached,
+up to ``SolveConfig.max_replans`` deep. Steps that no sample realised from a state are left out
+of the replans from there (:mod:`lamp_pddl.solve.blocked`).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.blocked import block_steps, unblocked
+from lamp_pddl.solve.planners import PlannerTimeout
+from lamp_pddl.solve.reduce import reduce_plan
+from lamp_pddl.solve.refine import Refiner
+from lamp_pddl.solve.repair import resets_for, with_resets, without_learned_resets
+from lamp_pddl.solve.results import SolveResult
+
+
+class Replanning:
+    """The solver's replanning half; the :class:`~lamp_pddl.solve.solver.Solver` supplies
+    ``planner``, ``config`` (a ``SolveConfig``) and ``progress``."""
+
+    def _first_plan(self, domain, problem, timeout: float):
+        """``(plan, None)``: the planner's first plan within ``timeout``; ``(None, None)``: there
+        is none; ``(None, why)``: none came in time."""
+        plans = self.planner.plans(domain, problem, 1, timeout)
+        try:
+            return next(iter(plans), None), None
+        except PlannerTimeout as exc:
+            return None, str(exc)
+        finally:
+            close = getattr(plans, "close", None)
+            if close is not None:
+                close()
+
+    def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
+        """Refine ``plan`` from ``start``; where the refined world leaves the model's prediction,
+        replan from the abstraction of what is really there (up to ``max_replans`` times).
+
+        That includes the end: a refined plan whose last state's abstraction misses a goal atom
+        is not done. Each step's own effects are checked as it is refined, but what a step does
+        besides them is not; without the learned resets a placement leaves its can "on the
+        counter" in the model after it went to a table, and the plan never puts it back."""
+        self.progress.phase = "refining"
+        segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
+        if depth == 0:  # failed on its own: neither diverged nor blocked (prefixes.py)
+            ctx.failed_at = ctx.refiner.furthest if segments is None and ctx.refiner.divergence is None \
+                and ctx.refiner.blocked is None else None
+        if segments is None and ctx.refiner.first_failed:
+            ctx.dead_start = (start, plan[0])
+        if segments is not None:
+            end = segments[-1].states[-1] if segments else start
+            _, now = self._abstraction(ctx, end)
+            if ctx.problem.goal <= now.init:
+                return prefix_plan + list(plan), prefix_segments + segments
+            ctx.refiner.stats.fail("goal false in the refined final state")
+            div = (sum(len(x.states) for x in segments), segments, end)
+        else:
+            div = ctx.refiner.divergence
+        if div is None or depth >= self.config.max_replans or time.monotonic() > ctx.deadline:
+            return None
+        _, done_segments, state = div
+        if segments is None and ctx.refiner.blocked is not None:
+            ctx.blocked.append(ctx.refiner.blocked)
+        if segments is None and ctx.refiner.observed is not None:
+            step, items = ctx.refiner.observed
+            new = resets_for(ctx.domain, step.name, items) - result.repairs.get(step.name, frozenset())
+            if new:
+                result.repairs[step.name] = result.repairs.get(step.name, frozenset()) | new
+                ctx.domain = with_resets(ctx.domain, {step.name: new})
+        done_plan = prefix_plan + list(plan[:len(done_segments)])
+        _, now = self._abstraction(ctx, state)
+        result.replans += 1
+        self.progress.phase = "replanning"
+        # first steps that no sample realised from this state: the replans from here leave them
+        # out. The top-k replans of a Cafe solve began with the same drive (a variant seen in 7
+        # demos) three times, and each spent its whole sample budget on it, 10 s each
+        dead: list = []
+        try:
+            while True:
+                domain = ctx.domain
+                tried: set[tuple[str, ...]] = set()  # per domain: a repair changes what a plan predicts
+                here = _rebind_init(ctx.problem, domain, now.init)
+                stream = self._replans(ctx, *block_steps(domain, here, ctx.blocked + dead), result)
+                if stream is None:
+                    continue  # the learner's resets are out: plan again without them
+                for plan2 in stream:
+                    plan2 = reduce_plan(unblocked(plan2, domain), here.init, here.goal)
+                    if _seen(tried, plan2):
+                        continue
+                    ctx.dead_start = None
+                    got = self._refine(ctx, plan2, state, done_plan, prefix_segments + done_segments, depth + 1,
+                                       result)
+                    if got is not None:
+                        return got
+                    self.progress.phase = "replanning"
+                    if time.monotonic() > ctx.deadline:
+                        return None
+                    if ctx.domain is not domain:
+                        break  # repaired further on: plan again from here with the repaired actions
+                    if ctx.dead_start is not None and ctx.dead_start[0] is state and plan2:
+                        dead.append(plan2[0])
+                        break  # plan again from here without that first step
+                else:
+                    return None
+        except PlannerTimeout:
+            return None
+
+    @staticmethod
+    def _abstraction(ctx: "_Context", state):
+        """``(domain, problem)`` whose initial state is the learned abstraction of ``state``."""
+        links = ctx.backend.forward_kinematics(np.array(state.joints))
+        return ctx.view.problem(ctx.problem.name, ctx.view.abstract(state, links), frozenset())
+
+    def _replans(self, ctx: "_Context", domain, problem, result: SolveResult):
+        """The replans from ``problem``'s state, or None after leaving the learner's resets out.
+
+        While they are in, the first plan must come within ``replan_share`` of the remaining time
+        (a search they leave without guidance would otherwise take all of it); further plans have
+        all of it, as without them. Raises :class:`PlannerTimeout` when no plan comes in time."""
+        cfg = self.config
+
+        def plans():
+            return self.planner.plans(domain, problem, cfg.replan_k, max(1.0, ctx.deadline - time.monotonic()))
+
+        if not ctx.learned_resets or result.learned_resets_dropped:
+            return plans()
+        first, late = self._first_plan(domain, problem, max(1.0, (ctx.deadline - time.monotonic()) * cfg.replan_share))
+        if first is not None:
+            return _after(first, plans)
+        if late is None or time.monotonic() > ctx.deadline:
+            return iter(())
+        result.learned_resets_dropped = True
+        ctx.domain = without_learned_resets(ctx.domain, result.repairs)
+        return None
+
+
+@dataclass
+class _Context:
+    view: TaskView
+    domain: Any
+    problem: Any
+    refiner: Refiner
+    deadline: float
+    backend: Any
+    stall: float | None = None
+    """Seconds a refinement may go without reaching a new step (see :meth:`Refiner.refine`)."""
+    learned_resets: bool = False
+    """The model's actions have resets of the learner's (see :attr:`SolveResult.learned_resets_dropped`)."""
+    blocked: list = field(default_factory=list)
+    """Ground steps refinement showed cannot follow their predecessor (:mod:`lamp_pddl.solve.blocked`)."""
+    dead_start: tuple | None = None
+    """(state, step) of the last refinement that failed at its first step (see :meth:`Replanning._refine`)."""
+    failed_at: int | None = None
+    """The furthest step of the top-level plan whose refinement just failed on its own (see :meth:`Replanning._refine`)."""
+
+
+def _after(first, plans):
+    """``first`` (if any), then the plans of ``plans()`` without a leading repeat of it: the
+    generator plans again from scratch, and its first plan is usually the one already tried.
+    ``plans`` is called only when its plans are wanted, after ``first`` was refined, so that its
+    time limit is what remains then (not what remained before that refinement)."""
+    if first is None:
+        yield from plans()
+        return
+    yield first
+    for i, plan in enumerate(plans()):
+        if i == 0 and [op.pddl() for op in plan] == [op.pddl() for op in first]:
+            continue
+        yield plan
+
+
+def _seen(tried: set[tuple[str, ...]], plan) -> bool:
+    """Was ``plan`` (its ground steps) refined already from here? Records it if not."""
+    key = tuple(op.pddl() for op in plan)
+    if key in tried:
+        return True
+    tried.add(key)
+    return False
+
+
+def _rebind_init(problem, domain, init):
+    from lamp_pddl.pddl.structs import Problem
+
+    return Problem(problem.name, domain, problem.objects, init, problem.goal)
