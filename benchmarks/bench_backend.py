@@ -124,7 +124,17 @@ def bench_ik(robot: str, n: int) -> dict:
         if q is not None:
             dp, da = b.forward_kinematics(q, ["gripper"])["gripper"].distance(target)
             ok += dp <= IK_POS_TOL and da <= IK_ROT_TOL
-    return {"rate": n / elapsed, "ok": ok, "n": n}
+    out_x = 0.0 if robot == "tiago" else 1.5
+    far = [Pose((t.position[0] + out_x, t.position[1], t.position[2] + 1.2), t.quaternion) for t in targets]
+    fail, t_far = 0, 0.0
+    for target in far:
+        t0 = time.perf_counter()
+        try:
+            b.inverse_kinematics("gripper", target, config=cfg)
+        except IKFailure:
+            fail += 1
+        t_far += time.perf_counter() - t0
+    return {"rate": n / elapsed, "ok": ok, "n": n, "far_ms": 1e3 * t_far / n, "far_failed": fail}
 
 
 def rrt_queries(b, robot: str, n: int) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -213,6 +223,8 @@ def main() -> None:
              verdict(ik["rate"], TARGETS["ik"])),
             (robot, "IK success          [1mm/0.01rad]", f"{ik['ok']}/{ik['n']} ({100 * ik['ok'] / ik['n']:.1f}%)",
              "-", ""),
+            (robot, "IK unreachable      [ms/target]", f"{ik['far_ms']:.1f}", "-",
+             f"{ik['far_failed']}/{ik['n']} failed"),
             (robot, "RRTConnect total    median [ms]", f"{rrt['med']:.1f}", f"<= {TARGETS['rrt_ms']:.0f}",
              verdict(rrt["med"], TARGETS["rrt_ms"], False)),
             (robot, "RRTConnect total    p90 [ms]", f"{rrt['p90']:.1f}", "-", ""),

@@ -82,7 +82,7 @@ def add_commands(sub) -> None:
     p.add_argument("task", help="task YAML (lamp_pddl.task/1), e.g. problems/packing/pack2_layout0.yaml")
     p.add_argument("-o", "--output", required=True, help="output directory")
     p.add_argument("--planner", default="fast-downward", help="unified-planning oneshot engine (default fast-downward)")
-    p.add_argument("--topk", default="oneshot", help="plan generator: oneshot (forbid-iterative), kstar or symk (or a registered one)")
+    p.add_argument("--topk", default="oneshot", help="plan generator: oneshot (forbid-iterative), agenda (a first plan a few goal objects at a time, then oneshot), kstar or symk (or a registered one)")
     p.add_argument("--fd-search", default="lama-first-typed", choices=sorted(FAST_DOWNWARD_SEARCHES),
                    help="Fast Downward's search for --topk oneshot (default lama-first-typed: LAMA's first "
                         "iteration with type-based exploration)")
