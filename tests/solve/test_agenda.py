@@ -1,7 +1,7 @@
 """The goal agenda: goal atoms grouped by goal object; a first plan stage by stage with real Fast
 Downward; the full search's plans when a stage finds none."""
 import pytest
-from test_planners import AT, DOMAIN, MOVE, R1, R2, R3
+from test_planners import AT, DOMAIN, MOVE, R1, R2, R3, _reaches
 
 from lamp_pddl.pddl.structs import Object, Predicate, Problem
 from lamp_pddl.solve.agenda import GoalAgendaPlanner, goal_groups
@@ -10,15 +10,6 @@ from lamp_pddl.solve.planners import OneshotPlanner, PlannerTimeout
 BALLS = [Object(f"b{i}", MOVE.parameters[0].type) for i in range(1, 8)]
 SEVEN = Problem("seven", DOMAIN, (R1, R2, R3, *BALLS), {AT(b, R1) for b in BALLS},
                 {AT(b, R2 if i % 2 else R3) for i, b in enumerate(BALLS)})
-
-
-def _reaches(problem, plan) -> bool:
-    state = problem.init
-    for step in plan:
-        if not step.applicable(state):
-            return False
-        state = step.apply(state)
-    return problem.goal <= state
 
 
 def test_goal_atoms_go_with_the_object_of_the_most_numerous_type_in_natural_order():

@@ -28,13 +28,18 @@ R1, R2, R3, B1, B2 = Object("r1", ROOM), Object("r2", ROOM), Object("r3", ROOM),
 PROBLEM = Problem("two", DOMAIN, (R1, R2, R3, B1, B2), {AT(B1, R1), AT(B2, R1)}, {AT(B1, R2), AT(B2, R2)})
 
 
-def _valid(plan) -> bool:
-    state = PROBLEM.init
+def _reaches(problem, plan) -> bool:
+    """Is ``plan`` applicable step by step from ``problem``'s initial state, ending in its goal?"""
+    state = problem.init
     for step in plan:
         if not step.applicable(state):
             return False
         state = step.apply(state)
-    return PROBLEM.goal <= state
+    return problem.goal <= state
+
+
+def _valid(plan) -> bool:
+    return _reaches(PROBLEM, plan)
 
 
 # One ball that can move only once (``fresh`` is used up): exactly one plan, or none without ``fresh``.
