@@ -30,9 +30,10 @@ class Replanning:
     """The solver's replanning half; the :class:`~lamp_pddl.solve.solver.Solver` supplies
     ``planner``, ``config`` (a ``SolveConfig``) and ``progress``."""
 
-    def _first_plan(self, domain, problem, timeout: float):
+    def _first_plan(self, domain, problem, timeout: float, times: dict):
         """``(plan, None)``: the planner's first plan within ``timeout``; ``(None, None)``: there
-        is none; ``(None, why)``: none came in time."""
+        is none; ``(None, why)``: none came in time. Its time goes to ``times["task_planning"]``."""
+        t = time.monotonic()
         plans = self.planner.plans(domain, problem, 1, timeout)
         try:
             return next(iter(plans), None), None
@@ -42,6 +43,7 @@ class Replanning:
             close = getattr(plans, "close", None)
             if close is not None:
                 close()
+            _count(times, t)
 
     def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
         """Refine ``plan`` from ``start``; where the refined world leaves the model's prediction,
@@ -94,8 +96,8 @@ class Replanning:
                 stream = self._replans(ctx, *block_steps(domain, here, ctx.blocked + dead), result)
                 if stream is None:
                     continue  # the learner's resets are out: plan again without them
-                for plan2 in stream:
-                    plan2 = reduce_plan(unblocked(plan2, domain), here.init, here.goal)
+                reduced = (reduce_plan(unblocked(p, domain), here.init, here.goal) for p in stream)
+                for plan2 in timed_plans(reduced, result.times):
                     if _seen(tried, plan2):
                         continue
                     ctx.dead_start = None
@@ -135,7 +137,8 @@ class Replanning:
 
         if not ctx.learned_resets or result.learned_resets_dropped:
             return plans()
-        first, late = self._first_plan(domain, problem, max(1.0, (ctx.deadline - time.monotonic()) * cfg.replan_share))
+        first, late = self._first_plan(domain, problem, max(1.0, (ctx.deadline - time.monotonic()) * cfg.replan_share),
+                                       result.times)
         if first is not None:
             return _after(first, plans)
         if late is None or time.monotonic() > ctx.deadline:
@@ -163,6 +166,30 @@ class _Context:
     """(state, step) of the last refinement that failed at its first step (see :meth:`Replanning._refine`)."""
     failed_at: int | None = None
     """The furthest step of the top-level plan whose refinement just failed on its own (see :meth:`Replanning._refine`)."""
+
+
+def _count(times: dict, since: float) -> None:
+    times["task_planning"] = times.get("task_planning", 0.0) + time.monotonic() - since
+
+
+def timed_plans(plans, times: dict):
+    """``plans``, adding the time each one took to come (planning, plan reduction) to
+    ``times["task_planning"]``, also when the search raises (a timeout) or ends.
+
+    Only the generator's own time is counted: whatever the caller does with a plan before
+    asking for the next (refining it, replanning inside that) runs outside this clock. A
+    hand-kept stopwatch around the loop had counted a plan's refinement as task planning too
+    whenever the loop was left early (after a repair), 106 of a 120 s Dinner solve."""
+    it = iter(plans)
+    while True:
+        t = time.monotonic()
+        try:
+            plan = next(it)
+        except StopIteration:
+            return
+        finally:
+            _count(times, t)
+        yield plan
 
 
 def _after(first, plans):

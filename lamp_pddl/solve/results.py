@@ -27,6 +27,9 @@ class SolveResult:
     samples: int = 0
     relaxed: tuple[str, ...] = ()
     times: dict[str, float] = field(default_factory=dict)
+    """Seconds: ``abstraction`` (scene to problem), ``task_planning`` (every search, first plans
+    and replans, with plan reduction), ``refinement`` (the rest of refining, without the replans
+    inside it), ``validation`` (of a refined plan, after the deadline too) and ``total``."""
     trajectory: Trajectory | None = None
     problem: Any = None
     domain: Any = None

@@ -33,7 +33,7 @@ from lamp_pddl.solve.prefixes import FailedPrefixes
 from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
-from lamp_pddl.solve.replan import Replanning, _after, _Context, _seen
+from lamp_pddl.solve.replan import Replanning, _after, _Context, _seen, timed_plans
 from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.relaxation import relax, relaxation_order
 from lamp_pddl.solve.repair import with_resets, without_learned_resets
@@ -125,9 +125,8 @@ class Solver(Replanning):
             self.progress.phase = "task planning"
             if steps < min(cfg.max_relaxations, len(order)):
                 # a relaxation step remains: a first plan within a share of the time, or relax
-                t = time.monotonic()
-                first, late = self._first_plan(planning_domain, bound, max(1.0, (deadline - t) * cfg.plan_share))
-                times["task_planning"] += time.monotonic() - t
+                first, late = self._first_plan(planning_domain, bound,
+                                               max(1.0, (deadline - time.monotonic()) * cfg.plan_share), times)
                 if first is not None:
                     result.detail = ""  # a slower level's "no plan within ..." is history now
                 else:
@@ -140,29 +139,25 @@ class Solver(Replanning):
                     dropped += order[steps]
                     steps += 1
                     continue
-            t = time.monotonic()
             tried: set[tuple[str, ...]] = set()
             failed = FailedPrefixes()  # per planning model: a repair changes what a plan needs
+            # plans differing only in steps the goal does not need reduce to the same steps;
+            # those were refined with the whole sample budget already, and the time is better
+            # spent on a plan that differs (a learned Keva pi's first three top-k plans were one
+            # plan, refined three times)
+            reduced = (reduce_plan(plan, bound.init, bound.goal) for plan in _after(
+                first, lambda: self.planner.plans(planning_domain, bound, cfg.k, max(1.0, deadline - time.monotonic()))))
             try:
-                for plan in _after(first, lambda: self.planner.plans(planning_domain, bound, cfg.k,
-                                                                     max(1.0, deadline - time.monotonic()))):
-                    # plans differing only in steps the goal does not need reduce to the same
-                    # steps; those were refined with the whole sample budget already, and the
-                    # time is better spent on a plan that differs (a learned Keva pi's first
-                    # three top-k plans were one plan, refined three times)
-                    plan = reduce_plan(plan, bound.init, bound.goal)
-                    times["task_planning"] += time.monotonic() - t
+                for plan in timed_plans(reduced, times):
                     if _seen(tried, plan):
-                        t = time.monotonic()
                         continue
                     steps_pddl = tuple(op.pddl() for op in plan)
                     if failed.exhausted(steps_pddl):  # its start failed twice already (prefixes.py)
                         result.plans_skipped += 1
-                        t = time.monotonic()
                         continue
                     found_any = True
                     result.plans_tried += 1
-                    t = time.monotonic()
+                    t, planning_before = time.monotonic(), times["task_planning"]
                     # a plan is dropped when it stalls for an equal share of the remaining time for
                     # it and each one still to come, but never less than min_plan_share of it:
                     # further plans mostly repeat the first one's prefix, and a plan cut off while
@@ -173,7 +168,8 @@ class Solver(Replanning):
                     if done is None and ctx.failed_at is not None and time.monotonic() <= deadline:
                         failed.record(steps_pddl, ctx.failed_at)
                     self.progress.phase = "task planning"
-                    times["refinement"] += time.monotonic() - t
+                    # the replans inside it are task planning (timed_plans counted them there)
+                    times["refinement"] += time.monotonic() - t - (times["task_planning"] - planning_before)
                     result.samples = refiner.stats.samples
                     if done is not None:
                         return self._finish(result, done[0], done[1], backend, task, dropped, t0)
@@ -181,10 +177,7 @@ class Solver(Replanning):
                         return self._end(result, "timeout", dropped, t0, refiner)
                     if (result.n_repairs, result.learned_resets_dropped) != model_before:
                         break  # the rest of these plans may rely on what the repair took away
-                    t = time.monotonic()
-                times["task_planning"] += time.monotonic() - t
             except PlannerTimeout as exc:
-                times["task_planning"] += time.monotonic() - t
                 result.detail = str(exc)
                 return self._end(result, "timeout", dropped, t0, refiner)
             if found_any and (result.n_repairs, result.learned_resets_dropped) != model_before:
