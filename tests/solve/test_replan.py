@@ -49,3 +49,26 @@ def test_a_search_that_times_out_is_counted_up_to_its_raise(clock):
         for _plan in timed_plans(late(), times):
             clock[0] += 7.0
     assert times["task_planning"] == 5.0
+
+
+def test_a_first_plan_probe_counts_its_search_whether_it_finds_one_or_times_out(clock):
+    from lamp_pddl.solve.solver import Solver
+
+    class Probe:
+        name = "probe"
+
+        def __init__(self, found):
+            self.found = found
+
+        def plans(self, domain, problem, k, timeout):
+            clock[0] += 3.0
+            if not self.found:
+                raise PlannerTimeout(f"no plan within {timeout:.0f} s")
+            yield ["step"]
+            clock[0] += 50.0  # a second plan, never asked for
+
+    times = {"task_planning": 1.0}
+    assert Solver(None, Probe(True))._first_plan(None, None, 5.0, times) == (["step"], None)
+    assert times["task_planning"] == 4.0
+    assert Solver(None, Probe(False))._first_plan(None, None, 5.0, times) == (None, "no plan within 5 s")
+    assert times["task_planning"] == 7.0

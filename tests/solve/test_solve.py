@@ -126,7 +126,6 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
 
     times = {"task_planning": 0.0}
     assert Solver(None, Slow())._first_plan(None, None, 7.0, times) == (None, "no plan within 7 s") and closed == [7.0]
-    assert times["task_planning"] > 0  # a probe that timed out still took its time
     step = lambda name: SimpleNamespace(pddl=lambda: f"({name})")  # noqa: E731
     first = [step("a"), step("b")]
     again, other = [step("a"), step("b")], [step("c")]
