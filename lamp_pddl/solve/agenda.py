@@ -24,7 +24,7 @@ from collections import Counter
 from typing import Iterator
 
 from lamp_pddl.solve.goals import natural_key
-from lamp_pddl.solve.planners import PLANNERS, PlannerTimeout
+from lamp_pddl.solve.planners import PLANNERS, PlannerTimeout, first_plan
 
 
 def goal_groups(goal) -> list[list]:
@@ -77,16 +77,8 @@ class GoalAgendaPlanner:
             left = deadline - time.monotonic()
             if left <= 0.5:
                 return None
-            stream = self.inner.plans(domain, stage, 1, left)
-            try:
-                part = next(iter(stream), None)
-            except PlannerTimeout:
-                return None
-            finally:
-                close = getattr(stream, "close", None)
-                if close is not None:
-                    close()
-            if part is None:
+            part, _late = first_plan(self.inner, domain, stage, left)
+            if part is None:  # none, or none in time
                 return None
             try:
                 for step in part:

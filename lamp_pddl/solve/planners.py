@@ -43,6 +43,21 @@ class PlanGenerator(Protocol):
         """Up to ``k`` distinct plans, best first; stops silently when there are no more."""
 
 
+def first_plan(planner: "PlanGenerator", domain, problem, timeout: float) -> tuple[list | None, str | None]:
+    """``(plan, None)``: ``planner``'s first plan within ``timeout``; ``(None, None)``: there is
+    none; ``(None, why)``: none came in time. The plan stream is closed after it, so a planner
+    process it holds (a K* or forbid-iterative loop) ends here, not when it is collected."""
+    plans = planner.plans(domain, problem, 1, timeout)
+    try:
+        return next(iter(plans), None), None
+    except PlannerTimeout as exc:
+        return None, str(exc)
+    finally:
+        close = getattr(plans, "close", None)
+        if close is not None:
+            close()
+
+
 def _write(domain, problem, folder: Path) -> tuple[Path, Path]:
     from lamp_pddl.pddl.up_bridge import write_domain_pddl, write_problem_pddl
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
-from lamp_pddl.solve.planners import PlannerTimeout
+from lamp_pddl.solve.planners import PlannerTimeout, first_plan
 from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.refine import Refiner
 from lamp_pddl.solve.repair import resets_for, with_resets, without_learned_resets
@@ -34,15 +34,9 @@ class Replanning:
         """``(plan, None)``: the planner's first plan within ``timeout``; ``(None, None)``: there
         is none; ``(None, why)``: none came in time. Its time goes to ``times["task_planning"]``."""
         t = time.monotonic()
-        plans = self.planner.plans(domain, problem, 1, timeout)
         try:
-            return next(iter(plans), None), None
-        except PlannerTimeout as exc:
-            return None, str(exc)
+            return first_plan(self.planner, domain, problem, timeout)
         finally:
-            close = getattr(plans, "close", None)
-            if close is not None:
-                close()
             _count(times, t)
 
     def _refine(self, ctx: "_Context", plan, start, prefix_plan, prefix_segments, depth: int, result):
