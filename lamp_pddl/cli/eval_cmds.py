@@ -25,7 +25,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     cfg = EvalConfig(args.domain, demos=_counts(args.demos, "--demos"), seeds=args.seeds, tasks=tasks,
                      pool=args.pool, pool_size=args.pool_size, pool_seed=args.pool_seed, timeout=args.timeout,
                      k=args.k, topk=args.topk, engine=args.planner, backend=args.backend,
-                     expert=not args.no_expert, jobs=args.jobs)
+                     expert=not args.no_expert, learned=not args.no_learned, jobs=args.jobs)
     rows = evaluate(cfg, args.output, quiet=args.quiet)
     rates = success_rates(rows)
     if args.json:
@@ -68,6 +68,8 @@ def add_commands(sub) -> None:
     p.add_argument("--planner", default="fast-downward")
     p.add_argument("--backend", default="pinocchio")
     p.add_argument("--no-expert", action="store_true", help="skip the hand-written expert baseline rows")
+    p.add_argument("--no-learned", action="store_true",
+                   help="only the expert baseline rows (no demos read, no models learned)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_evaluate)

@@ -70,6 +70,9 @@ class EvalConfig:
     engine: str = "fast-downward"
     backend: str = "pinocchio"
     expert: bool = True
+    learned: bool = True
+    """False: only the expert baseline rows (a changed hand-written model is measured without
+    learning and solving every learned model again)."""
     jobs: int = 1
 
     def check(self) -> None:
@@ -84,6 +87,10 @@ class EvalConfig:
         if self.pool_size is not None and self.pool_size < max(self.demos):
             raise InputError("--pool-size", f"{self.pool_size} is below the largest demo count {max(self.demos)}",
                              "give a pool at least as large as --demos asks for")
+        if not self.learned and not (self.expert and has_expert(self.domain)):
+            why, fix = (f"domain {self.domain} has no expert model", "drop --no-learned") if self.expert \
+                else ("--no-expert skips the expert rows too", "drop --no-learned or --no-expert")
+            raise InputError("--no-learned", f"leaves nothing to evaluate: {why}", fix)
         if self.jobs == 0 or self.jobs < -1:
             raise InputError("--jobs", f"must be a positive count or -1 (all cores), got {self.jobs}", "e.g. --jobs 2")
         if self.timeout <= 0:
@@ -244,7 +251,7 @@ def evaluate(cfg: EvalConfig, out: str | Path, quiet: bool = True) -> list[dict[
     rows = repair(runs)
     done = {run_key(r) for r in rows}
     tasks = cfg.task_names()
-    units = [("learned", n, s) for n in sorted(set(cfg.demos)) for s in range(cfg.seeds)]
+    units = [("learned", n, s) for n in sorted(set(cfg.demos)) for s in range(cfg.seeds)] if cfg.learned else []
     if cfg.expert and has_expert(cfg.domain):  # the summary says when a domain has none
         units += [("expert", None, s) for s in range(cfg.seeds)]
     pending = [(u, t) for u in units for t in tasks if (u[0], u[1], u[2], t) not in done]

@@ -134,6 +134,17 @@ def test_bad_settings_are_named():
         EvalConfig("packing", demos=(0,)).check()
     with pytest.raises(InputError, match="--jobs"):
         EvalConfig("packing", jobs=0).check()
+    with pytest.raises(InputError, match="--no-learned: leaves nothing to evaluate: --no-expert skips"):
+        EvalConfig("packing", learned=False, expert=False).check()
+
+
+def test_no_learned_solves_only_the_expert_rows_and_reads_no_demos(tmp_path):
+    out = tmp_path / "expert_only"
+    assert main(["evaluate", "packing", "-o", str(out), "--seeds", "1", "--tasks", "pack1_layout0",
+                 "--timeout", "60", "--no-learned", "--quiet"]) == 0
+    rows = read_runs(out / "runs.jsonl")
+    assert [(r["model"], r["task"], r["status"]) for r in rows] == [("expert", "pack1_layout0", "solved")]
+    assert not (out / "pool").exists() and not (out / "models").exists()
 
 
 def test_a_bad_demo_list_on_the_command_line_is_named(tmp_path, capsys):
