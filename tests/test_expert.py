@@ -216,13 +216,13 @@ def test_dinner_expert_sets_a_bowl_and_a_glass_and_the_trajectory_validates(tmp_
 
 def test_a_sample_box_draws_inside_itself_while_the_region_classifies_its_whole_box():
     model = load_any_model("expert:keva")
-    cross = model.regions[("plank", "plank")][0]  # "a leg and the cross plank on its end"
-    x = cross.sample(300, np.random.default_rng(0))
-    assert np.all((x[:, :3] >= cross.sample_low) & (x[:, :3] <= cross.sample_high))
-    assert np.all(cross.sample_high - cross.sample_low <= 0.001 + 1e-12)  # 0.5 mm either way
-    edge = x.copy()
-    edge[:, :3] = cross.low + 0.0005  # near the classifier's corner, far outside the sampler's
-    assert np.all(cross.score(x) >= 0) and np.all(cross.score(edge) >= 0)
+    for slot in model.regions[("loc", "plank")]:  # "the plank at slot k of the marker"
+        x = slot.sample(300, np.random.default_rng(0))
+        assert np.all((x[:, :3] >= slot.sample_low) & (x[:, :3] <= slot.sample_high))
+        assert np.all(slot.sample_high - slot.sample_low <= 0.001 + 1e-12)  # 0.5 mm either way
+        edge = x.copy()
+        edge[:, :3] = slot.low + 0.0005  # near the classifier's corner, far outside the sampler's
+        assert np.all(slot.score(x) >= 0) and np.all(slot.score(edge) >= 0)
 
 
 def test_any_turn_of_a_box_that_equals_itself_turned_over_compares_only_its_vertical():
@@ -246,17 +246,48 @@ def test_any_turn_of_a_box_that_equals_itself_turned_over_compares_only_its_vert
     assert np.all(on_end.score(feats(flat)) < 0)
 
 
-def test_keva_expert_abstracts_a_pi_and_names_its_legs_by_the_marker():
+def _keva_slot_numbers(structure: str) -> list[int]:
+    """The loc_plank_k number of each plank of a Keva structure in the expert model."""
+    from lamp_pddl.domains.keva import slots as ks
+
+    number = {s: k for k, s in enumerate(ks.model_slots().slots, start=1)}
+    return [number[s] for s in ks.structure_slots(structure)]
+
+
+def test_keva_expert_abstracts_a_pi_and_names_its_planks_by_their_slots_about_the_marker():
     model = load_any_model("expert:keva")
     task = get_domain("keva").test_task("single_pi_3")
     view, links = _view_of(model, task)
     init = view.abstract(task.initial, links)
     assert {("table_plank_1", ("table", f"plank{i}")) for i in (1, 2, 3)} <= init
+    assert {("loc_plank_0", ("goal1", f"plank{i}")) for i in (1, 2, 3)} <= init  # the supply is at no slot
     assert {(f"free_gripper_plank_{k}", ("gripper",)) for k in (1, 2, 3, 4)} <= init
     goal = {a for a in transcribe(view, task, links, np.random.default_rng(0)) if not a[0].startswith("gripper")}
-    assert goal == {("loc_plank_1", ("goal1", "plank1")), ("loc_plank_2", ("goal1", "plank2")),
-                    ("table_plank_2", ("table", "plank1")), ("table_plank_2", ("table", "plank2")),
-                    ("plank_plank_1", ("plank1", "plank3")), ("plank_plank_1", ("plank2", "plank3"))}
+    legs, cross = _keva_slot_numbers("single_pi_3")[:2], _keva_slot_numbers("single_pi_3")[2]
+    assert goal == {(f"loc_plank_{legs[0]}", ("goal1", "plank1")), (f"loc_plank_{legs[1]}", ("goal1", "plank2")),
+                    (f"loc_plank_{cross}", ("goal1", "plank3")),
+                    ("table_plank_2", ("table", "plank1")), ("table_plank_2", ("table", "plank2"))}
+
+
+@pytest.mark.parametrize("name", ["stonehenge_18", "twin_stacked_pi_30", "three_towers_24", "house_2d_6"])
+def test_keva_expert_goal_puts_every_plank_at_its_own_slot_and_ground_planks_on_the_table(name):
+    # a goal configuration's planks each classify as their structure's slot (nominal poses, no
+    # placement gap), and every plank standing or lying on the table as such: the stonehenge's
+    # legs stand 0.35 m from the table's centre, where the staging band was before
+    from lamp_pddl.domains.keva import slots as ks
+
+    model = load_any_model("expert:keva")
+    task = get_domain("keva").test_task(name)
+    view, links = _view_of(model, task)
+    goal = transcribe(view, task, links, np.random.default_rng(0))
+    slots = _keva_slot_numbers(name)
+    build, _ = ks.st.TEST_STRUCTURES[name]
+    for i, (k, pose) in enumerate(zip(slots, build(ks.Pose())), start=1):
+        plank = f"plank{i}"
+        assert {a for a, args in goal if a.startswith("loc_") and args[1] == plank} == {f"loc_plank_{k}"}, plank
+        table = {a for a, args in goal if a.startswith("table_") and args[1] == plank}
+        on_table = ks.z_range(pose)[0] < 1e-3
+        assert table == ({"table_plank_2" if ks.kind(pose) == "end" else "table_plank_1"} if on_table else set()), plank
 
 
 def test_keva_expert_builds_a_pi_and_the_trajectory_validates(tmp_path):
@@ -266,12 +297,56 @@ def test_keva_expert_builds_a_pi_and_the_trajectory_validates(tmp_path):
     result = json.loads((out / "result.json").read_text())
     assert result["status"] == "solved"
     steps = (out / "plan.txt").read_text().splitlines()
-    # each leg: picked, stood on end in the staging band, taken again from the top, stood at its
-    # slot; the cross plank: picked and laid across both legs
-    assert sum(s.startswith("(stand_in_staging") for s in steps) == 2
-    assert sum(s.startswith("(leg_at_slot_") for s in steps) == 2
-    assert [s.split()[0] for s in steps if s.startswith("(cross_")] == ["(cross_on_slots_12"]
+    # each leg: picked, stood on end in the staging corner, let go, taken again from the top at
+    # once, stood at its slot; the cross plank: picked and laid at its slot on both legs
+    legs, cross = _keva_slot_numbers("single_pi_3")[:2], _keva_slot_numbers("single_pi_3")[2]
+    staged = [i for i, s in enumerate(steps) if s.startswith("(stand_in_staging")]
+    assert len(staged) == 2
+    for i in staged:
+        plank = steps[i].split()[2]
+        assert steps[i + 1] == f"(release_face gripper1 {plank})" and steps[i + 2].startswith(f"(regrasp_top gripper1 {plank}")
+    assert sorted(s.split()[0] for s in steps if s.startswith("(stand_at_slot_")) == sorted(f"(stand_at_slot_{k}" for k in legs)
+    assert [s.split()[0] for s in steps if s.startswith("(lay_at_slot_")] == [f"(lay_at_slot_{cross}"]
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
+
+
+def test_keva_expert_files_are_what_its_generator_writes():
+    from lamp_pddl.domains.keva import expert_model
+
+    d = expert_dir("keva")
+    assert (d / "expert.yaml").read_text() == expert_model.expert_yaml()
+    assert (d / "domain.pddl").read_text() == expert_model.expert_pddl()
+
+
+def test_keva_expert_puts_no_plank_under_another_nor_where_the_hand_would_meet_a_higher_one():
+    from lamp_pddl.domains.keva import slots as ks
+
+    model = ks.model_slots()
+    assert len(set(model.slots)) == len(model.slots) and list(model.slots) == sorted(model.slots)
+    assert "edge_pi_3" not in ks.MODELLED and "stonehenge_18" in ks.MODELLED
+    pi = ks.structure_slots("single_pi_3")
+    assert model.above[pi[1]] == (pi[2],) and pi[2] in model.above[pi[0]]  # the cross lies on both legs
+    # "at the marker" is one slot for a pi's first leg and a flat tower's first plank: both ways
+    assert [w.end for w in model.ways[pi[0]]] == [False, True] and model.ways[pi[1]][0].end
+    # pi_tower_9: the upper pi's legs stand across the two lower cross planks; each lower cross
+    # is laid while the upper legs are empty, the one on it by support, the other one by the hand
+    tower = ks.structure_slots("pi_tower_9")
+    for cross, leg in ((tower[2], tower[6]), (tower[5], tower[7])):
+        assert leg in model.above[cross]
+    assert tower[7] in model.in_the_way[tower[2]] or tower[7] in model.above[tower[2]]
+    assert tower[6] in model.in_the_way[tower[5]] or tower[6] in model.above[tower[5]]
+    for name in ks.MODELLED:
+        build, _ = ks.st.TEST_STRUCTURES[name]
+        poses = build(ks.Pose())
+        own = ks.structure_slots(name)
+        for s, p in zip(own, poses):  # every plank above the table lies on a plank of its own structure
+            assert ks.z_range(p)[0] < 1e-3 or any(s in model.above[t] for t in own), name
+        # building by height satisfies every room rule (so some order always does)
+        order = sorted(range(len(own)), key=lambda i: ks.z_range(poses[i])[1])
+        placed = set()
+        for i in order:
+            assert not (set(model.above[own[i]]) | set(model.in_the_way[own[i]])) & placed, (name, i)
+            placed.add(own[i])
 
 
 def test_jenga_expert_files_are_what_its_generator_writes():

@@ -1,5 +1,15 @@
 """Tiny hand-written Tiago models for refiner tests (the expert-model format of lamp_pddl.expert)."""
+from pathlib import Path
+
 from lamp_pddl.expert import load_expert
+
+KEVA_RELATIONAL = Path(__file__).parent / "keva_relational"
+"""A hand-written Keva model whose placements relate planks to planks (a fixture: see its domain.pddl)."""
+
+
+def keva_relational():
+    """The relational Keva fixture model, loaded."""
+    return load_expert(KEVA_RELATIONAL)
 
 EXPERT_HEADER = """schema: lamp_pddl.expert/1
 domain: cafe

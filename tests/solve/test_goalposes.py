@@ -9,12 +9,12 @@ from lamp_pddl.geometry import Pose
 def pi_tower():
     """A real backend with the Keva pi tower loaded, the expert's view of it, and its goal poses."""
     from lamp_pddl.domains import get_domain
-    from lamp_pddl.expert import load_any_model
+    from hand_models import keva_relational
     from lamp_pddl.registry import create_backend
     from lamp_pddl.solve.abstraction import TaskView
     from lamp_pddl.solve.goals import goal_poses
 
-    model = load_any_model("expert:keva")
+    model = keva_relational()
     task = get_domain("keva").test_task("pi_tower_9")
     b = create_backend()
     b.load(task.scene)

@@ -7,15 +7,14 @@ from lamp_pddl.geometry import Pose
 
 @pytest.fixture(scope="module")
 def staging():
-    """The expert Keva model on a real Panda scene (single pi), plank1 held in a face grasp, and
+    """The relational Keva model (a fixture) on a real Panda scene (single pi), plank1 held in a face grasp, and
     ``step(name, *objects)`` grounding the expert's operators."""
     from lamp_pddl.domains import get_domain
-    from lamp_pddl.expert import load_any_model
     from lamp_pddl.scene import WorldState
 
-    from hand_models import task_scene
+    from hand_models import keva_relational, task_scene
 
-    b, view, task, _, _, step = task_scene(load_any_model("expert:keva"), get_domain("keva").test_task("single_pi_3"))
+    b, view, task, _, _, step = task_scene(keva_relational(), get_domain("keva").test_task("single_pi_3"))
     links = b.forward_kinematics(np.array(task.initial.joints))
     hand = links[b.grippers[0]]
     grasp = Pose.normalized((0.03, 0.0, 0.021), (0.0, 0.0, 0.0, 1.0))  # the plank in the hand's frame

@@ -38,18 +38,18 @@ def test_upright_accepts_a_yawed_or_slightly_tilted_base_but_not_a_turned_over_o
 
 
 def test_a_held_body_placed_relative_to_a_symmetric_one_is_tried_on_every_side_of_it():
-    # "a leg on the middle of a cross plank" (Keva expert): the cross plank looks the same
+    # "a leg on the middle of a cross plank" (relational Keva fixture): the cross plank looks the same
     # turned over, so a sample's cross frame is one of four; each puts the leg on another side
     # of the plank. The candidates must include the leg standing on top, not only hanging under it.
     from lamp_pddl.domains import get_domain
-    from lamp_pddl.expert import load_any_model
+    from hand_models import keva_relational
     from lamp_pddl.registry import create_backend
     from lamp_pddl.scene import WorldState
     from lamp_pddl.solve.abstraction import TaskView
     from lamp_pddl.solve.goals import goal_configuration
     from lamp_pddl.solve.refine import Refiner
 
-    model = load_any_model("expert:keva")
+    model = keva_relational()
     task = get_domain("keva").test_task("pi_tower_9")
     built, _ = goal_configuration(task)
     b = create_backend()
@@ -86,17 +86,17 @@ def test_a_held_body_placed_relative_to_a_symmetric_one_is_tried_on_every_side_o
 
 @pytest.fixture(scope="module")
 def keva_hand():
-    """A real backend and the Keva expert's view on the pi tower, and the hand's pose
+    """A real backend and the relational Keva fixture's view on the pi tower, and the hand's pose
     there: what the leave-target tests sample from."""
     from lamp_pddl.domains import get_domain
-    from lamp_pddl.expert import load_any_model
+    from hand_models import keva_relational
     from lamp_pddl.registry import create_backend
     from lamp_pddl.solve.abstraction import TaskView
 
     task = get_domain("keva").test_task("pi_tower_9")
     b = create_backend()
     b.load(task.scene)
-    view = TaskView.create(load_any_model("expert:keva"), task.scene, b.link_frames, b.grippers)
+    view = TaskView.create(keva_relational(), task.scene, b.link_frames, b.grippers)
     return task, b, view, b.forward_kinematics(np.array(task.initial.joints))[b.grippers[0]]
 
 
