@@ -269,7 +269,7 @@ def test_keva_expert_abstracts_a_pi_and_names_its_planks_by_their_slots_about_th
                     ("table_plank_2", ("table", "plank1")), ("table_plank_2", ("table", "plank2"))}
 
 
-@pytest.mark.parametrize("name", ["stonehenge_18", "twin_stacked_pi_30", "three_towers_24", "house_2d_6"])
+@pytest.mark.parametrize("name", ["stonehenge_18", "twin_stacked_pi_30", "three_towers_24", "house_2d_6", "two_edge_pi_6"])
 def test_keva_expert_goal_puts_every_plank_at_its_own_slot_and_ground_planks_on_the_table(name):
     # a goal configuration's planks each classify as their structure's slot (nominal poses, no
     # placement gap), and every plank standing or lying on the table as such: the stonehenge's
@@ -287,7 +287,8 @@ def test_keva_expert_goal_puts_every_plank_at_its_own_slot_and_ground_planks_on_
         assert {a for a, args in goal if a.startswith("loc_") and args[1] == plank} == {f"loc_plank_{k}"}, plank
         table = {a for a, args in goal if a.startswith("table_") and args[1] == plank}
         on_table = ks.z_range(pose)[0] < 1e-3
-        assert table == ({"table_plank_2" if ks.kind(pose) == "end" else "table_plank_1"} if on_table else set()), plank
+        on = {"end": "table_plank_2", "edge": "table_plank_4", "flat": "table_plank_1"}[ks.kind(pose)]
+        assert table == ({on} if on_table else set()), plank
 
 
 def test_keva_expert_builds_a_pi_and_the_trajectory_validates(tmp_path):
@@ -323,11 +324,11 @@ def test_keva_expert_puts_no_plank_under_another_nor_where_the_hand_would_meet_a
 
     model = ks.model_slots()
     assert len(set(model.slots)) == len(model.slots) and list(model.slots) == sorted(model.slots)
-    assert "edge_pi_3" not in ks.MODELLED and "stonehenge_18" in ks.MODELLED
+    assert set(ks.MODELLED) == set(get_domain("keva").test_tasks())
     pi = ks.structure_slots("single_pi_3")
     assert model.above[pi[1]] == (pi[2],) and pi[2] in model.above[pi[0]]  # the cross lies on both legs
-    # "at the marker" is one slot for a pi's first leg and a flat tower's first plank: both ways
-    assert [w.end for w in model.ways[pi[0]]] == [False, True] and model.ways[pi[1]][0].end
+    # "at the marker" is one slot for the first plank of a pi, an edge pi and a flat tower: three ways
+    assert [w.kind for w in model.ways[pi[0]]] == ["edge", "end", "flat"] and model.ways[pi[1]][0].kind == "end"
     # pi_tower_9: the upper pi's legs stand across the two lower cross planks; each lower cross
     # is laid while the upper legs are empty, the one on it by support, the other one by the hand
     tower = ks.structure_slots("pi_tower_9")

@@ -30,9 +30,8 @@ def kind(pose: Pose) -> str:
     return ("end", "edge", "flat")[int(np.argmax(np.abs(pose.rotation()[2])))]
 
 
-MODELLED = tuple(n for n, (build, _) in sorted(st.TEST_STRUCTURES.items())
-                 if all(kind(p) != "edge" for p in build(Pose())))
-"""The test structures without planks on edge, by name."""
+MODELLED = tuple(sorted(st.TEST_STRUCTURES))
+"""The test structures the model knows, by name: all of them."""
 
 
 @dataclass(frozen=True, order=True)
@@ -51,10 +50,11 @@ class Slot:
 
 @dataclass(frozen=True, order=True)
 class Way:
-    """How a structure has a plank at a slot: on end or flat, and the world vertical in the
-    marker frame (the marker stands as the structure's first plank does)."""
+    """How a structure has a plank at a slot: ``flat``, on ``end`` or on ``edge`` (:func:`kind`),
+    and the world vertical in the marker frame (the marker stands as the structure's first plank
+    does)."""
 
-    end: bool
+    kind: str
     up: tuple[float, float, float]
 
 
@@ -67,7 +67,7 @@ def _slot(first: Pose, pose: Pose) -> tuple[Slot, Way]:
     rot = rel.rotation()
     best = max((_rounded(rot @ g, 3) for g in SYMMETRIES))
     up = first.rotation().T @ np.array([0.0, 0.0, 1.0])
-    return Slot(_rounded(rel.position, 4), best), Way(kind(pose) == "end", _rounded(up, 3))
+    return Slot(_rounded(rel.position, 4), best), Way(kind(pose), _rounded(up, 3))
 
 
 def structure_slots(name: str) -> list[Slot]:
