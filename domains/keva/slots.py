@@ -78,6 +78,7 @@ def structure_slots(name: str) -> list[Slot]:
 
 
 def z_range(pose: Pose) -> tuple[float, float]:
+    """The heights of the plank's bottom and top at ``pose`` (its box spans them)."""
     reach = float(np.abs(pose.rotation()[2]) @ HALF)
     return pose.position[2] - reach, pose.position[2] + reach
 
@@ -137,6 +138,9 @@ class SlotModel:
 
 
 def model_slots() -> SlotModel:
+    """The slots of every modelled structure, merged where two structures share a relative pose
+    (:class:`SlotModel`); raises ValueError for a plank standing on nothing or two slots the
+    classifier could not tell apart."""
     above: dict[Slot, set[Slot]] = {}
     room: dict[Slot, set[Slot]] = {}
     level: dict[Slot, int] = {}
