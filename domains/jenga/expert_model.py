@@ -26,7 +26,6 @@ transcription reports the others as goals the model cannot say (``GoalTranscript
 """
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -34,6 +33,7 @@ import numpy as np
 
 from lamp_pddl.geometry import Pose
 
+from lamp_pddl.domains.expert_files import action_text, target, write_model
 from lamp_pddl.domains.jenga import structures as st
 
 FLAT = tuple(n for n, (build, _) in sorted(st.TEST_STRUCTURES.items())
@@ -334,12 +334,8 @@ def _placement(slot: Slot, number: dict[Slot, int], above: list[Slot]) -> str:
         + (["(table_block_0 ?t ?p)"] if on_table else [])
     where = "on the table" if on_table else f"in layer {round(slot.z / st.BH)}"
     room = f", while slots {', '.join(str(number[t]) for t in above)} on it are empty" if above else ""
-    return (f"\n ; lay the held block at slot {k} ({where}){room}\n"
-            f" (:action place_at_slot_{k}\n"
-            "  :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)\n"
-            f"  :precondition (and {' '.join(pre)})\n"
-            f"  :effect (and {' '.join(add)}\n"
-            f"               {' '.join(f'(not {d})' for d in dele)}))\n")
+    return action_text(f"lay the held block at slot {k} ({where}){room}", f"place_at_slot_{k}",
+                       "?b - base ?g - gripper ?p - block ?t - table ?m - loc", pre, add, dele)
 
 
 def expert_pddl() -> str:
@@ -352,11 +348,8 @@ def expert_pddl() -> str:
 
 
 def write(directory: Path) -> None:
-    from lamp_pddl.files import write_atomic
-
-    write_atomic(directory / "expert.yaml", expert_yaml())
-    write_atomic(directory / "domain.pddl", expert_pddl())
+    write_model(directory, expert_yaml(), expert_pddl())
 
 
 if __name__ == "__main__":
-    write(Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).parent / "expert")
+    write(target(__file__))

@@ -21,12 +21,13 @@ committed files are its output (``python -m lamp_pddl.domains.keva.expert_model`
 """
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 
+from lamp_pddl.domains.expert_files import action_text, target, write_model
 from lamp_pddl.domains.keva.slots import TOLERANCE, Slot, SlotModel, Way, model_slots, region_boxes
+
 
 def _box(lo: np.ndarray, hi: np.ndarray) -> str:
     return f"{{low: [{', '.join(f'{v:.4f}' for v in lo)}], high: [{', '.join(f'{v:.4f}' for v in hi)}]}}"
@@ -322,12 +323,8 @@ def _placement(slot: Slot, way: Way, number: dict[Slot, int], above: tuple[Slot,
     parts = ([f"slots {', '.join(str(number[t]) for t in above)} on it"] if above else []) \
         + ([f"slots {', '.join(str(number[t]) for t in in_the_way)} in the hand's way"] if in_the_way else [])
     room = f", while {' and '.join(parts)} are empty" if parts else ""
-    return (f"\n ; {what} at slot {k} ({where}){room}\n"
-            f" (:action {name}\n"
-            "  :parameters (?g - gripper ?p - plank ?t - table ?m - loc)\n"
-            f"  :precondition (and {' '.join(pre)})\n"
-            f"  :effect (and {' '.join(add)}\n"
-            f"               {' '.join(f'(not {d})' for d in dele)}))\n")
+    return action_text(f"{what} at slot {k} ({where}){room}", name,
+                       "?g - gripper ?p - plank ?t - table ?m - loc", pre, add, dele)
 
 
 def expert_pddl() -> str:
@@ -340,11 +337,8 @@ def expert_pddl() -> str:
 
 
 def write(directory: Path) -> None:
-    from lamp_pddl.files import write_atomic
-
-    write_atomic(directory / "expert.yaml", expert_yaml())
-    write_atomic(directory / "domain.pddl", expert_pddl())
+    write_model(directory, expert_yaml(), expert_pddl())
 
 
 if __name__ == "__main__":
-    write(Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).parent / "expert")
+    write(target(__file__))
