@@ -42,6 +42,7 @@ import numpy as np
 from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
+from lamp_pddl.solve.crowding import CrowdedPicks
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.goalposes import GoalPoses
 from lamp_pddl.solve.motions import Motions, Segment
@@ -86,6 +87,11 @@ class RefineConfig:
     regrasp_cell: float = 0.01
     """Placements leaving the body within this (m) of each other share one regrasp check
     (:mod:`~lamp_pddl.solve.regrasp`)."""
+    crowd_radius: float = 0.2
+    """Bodies an earlier step moved to within this (m, centre to centre) of a body a failing step
+    handles crowd it: the steps are tried in another order first (:mod:`~lamp_pddl.solve.crowding`)."""
+    max_reorders: int = 12
+    """Other orders offered per solve at most."""
     goal_lift: float = 0.001
     """Height (m) above a goal pose at which a goal object is offered it (:mod:`~lamp_pddl.solve.goalposes`)."""
     deadline: float | None = None
@@ -103,7 +109,7 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, SideEffects, EffectPredictor):
+class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, SideEffects, EffectPredictor, CrowdedPicks):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig(),
                  goal_poses: dict[str, Pose] | None = None):
         self.backend = backend
@@ -127,6 +133,11 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
         """(index, plan length) of the step being refined, for a progress display."""
         self.furthest = 0
         """The furthest step the last refinement reached (steps before it were refined at least once)."""
+        self.reorder: tuple[int, list, list[Segment], WorldState] | None = None
+        """``(p, steps, segments, state)``: the last refinement stopped to offer ``plan[p:]`` in
+        another order (``steps``), to be refined from ``state`` after the refined ``segments``
+        of ``plan[:p]`` (:mod:`~lamp_pddl.solve.crowding`)."""
+        self._reordered: set = set()
         self.blocked = None
         """The plan step that cannot follow its predecessor (:mod:`lamp_pddl.solve.blocked`):
         every try of the predecessor had samples with its own effects, none with this step's."""
@@ -153,6 +164,7 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
         self.divergence = None
         self.observed = None
         self.blocked = None
+        self.reorder = None
         self._goal_offered = {}
         self.first_failed = False
         n = len(plan)
@@ -173,6 +185,10 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
                     # no sample failed for its own sake: the next step is what cannot follow
                     self.blocked = plan[i + 1]
                     self.divergence = (sum(len(x.states) for x in segments), list(segments), states[i])
+                    return None
+                order = self._reorder(plan, i, states) if i > 0 and not self._out_of_time() else None
+                if order is not None:  # crowded by bodies moved there first: another order first
+                    self.reorder = (order[0], order[1], list(segments[:order[0]]), states[order[0]])
                     return None
                 tries[i] = diverged[i] = blocked[i] = 0
                 if i == 0:

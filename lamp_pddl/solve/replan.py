@@ -49,9 +49,17 @@ class Replanning:
         counter" in the model after it went to a table, and the plan never puts it back."""
         self.progress.phase = "refining"
         segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
+        reorder = getattr(ctx.refiner, "reorder", None)  # a refiner of its own need not offer orders
+        if reorder is not None:
+            ctx.refiner.reorder = None
         if depth == 0:  # failed on its own: neither diverged nor blocked (prefixes.py)
             ctx.failed_at = ctx.refiner.furthest if segments is None and ctx.refiner.divergence is None \
-                and ctx.refiner.blocked is None else None
+                and ctx.refiner.blocked is None and reorder is None else None
+        if segments is None and reorder is not None:  # a crowded step: the same steps in another order
+            p, steps, done, state = reorder
+            result.reorders += 1
+            return self._refine(ctx, steps, state, prefix_plan + list(plan[:p]), prefix_segments + done, depth,
+                                result)
         if segments is None and ctx.refiner.first_failed:
             ctx.dead_start = (start, plan[0])
         if segments is not None:

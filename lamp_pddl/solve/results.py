@@ -24,6 +24,8 @@ class SolveResult:
     plans_skipped: int = 0
     """Top-k plans not refined: they began with a prefix refinement had failed on twice (:mod:`lamp_pddl.solve.prefixes`)."""
     replans: int = 0
+    reorders: int = 0
+    """Plans refined on in another order after a step failed crowded (:mod:`lamp_pddl.solve.crowding`)."""
     samples: int = 0
     relaxed: tuple[str, ...] = ()
     times: dict[str, float] = field(default_factory=dict)
@@ -52,7 +54,7 @@ class SolveResult:
         return {"status": self.status, "n_objects": self.n_objects, "plan_length": len(self.plan),
                 "primitive_steps": self.trajectory.n_steps if self.trajectory is not None else 0,
                 "plans_tried": self.plans_tried, "plans_skipped": self.plans_skipped, "replans": self.replans,
-                "samples": self.samples,
+                "reorders": self.reorders, "samples": self.samples,
                 "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
                 "unrealizable_actions": list(self.unrealizable),
