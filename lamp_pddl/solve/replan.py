@@ -58,8 +58,11 @@ class Replanning:
         if segments is None and reorder is not None:  # a crowded step: the same steps in another order
             p, steps, done, state = reorder
             result.reorders += 1
-            return self._refine(ctx, steps, state, prefix_plan + list(plan[:p]), prefix_segments + done, depth,
-                                result)
+            got = self._refine(ctx, steps, state, prefix_plan + list(plan[:p]), prefix_segments + done, depth,
+                               result)
+            if depth == 0:  # how far another order got says nothing of this plan's prefixes (prefixes.py)
+                ctx.failed_at = None
+            return got
         if segments is None and ctx.refiner.first_failed:
             ctx.dead_start = (start, plan[0])
         if segments is not None:

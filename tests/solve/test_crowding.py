@@ -1,4 +1,7 @@
 """Crowded picks: a step failing beside bodies the plan moved there first is offered in another order."""
+import time
+
+import numpy as np
 import pytest
 
 
@@ -72,6 +75,45 @@ def test_an_order_the_model_does_not_admit_is_not_offered(stonehenge):
     refiner = Refiner(b, view)
     assert refiner._crowding(plan[36], states[36], states[0]) == {"plank11"}  # plank10 is 0.22 m off
     assert refiner._reorder(plan, 36, states) is None
+
+
+@pytest.mark.parametrize("realised", [True, False])
+def test_the_solver_refines_an_offered_order_from_its_state(stonehenge, realised):
+    # a stand-in refiner offering another order once, then "refining" it without moving anything
+    # (or failing it, 9 steps in)
+    from lamp_pddl.solve.motions import Segment
+    from lamp_pddl.solve.refine import RefineStats
+    from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver, _Context
+
+    b, view, task, leg = stonehenge
+    links = b.forward_kinematics(np.array(task.initial.joints))
+    domain, problem = view.problem("t", view.abstract(task.initial, links), frozenset())
+    plan, order = leg("plank10", 50) + leg("plank2", 14), leg("plank2", 14) + leg("plank10", 50)
+    seen = []
+
+    class OffersOnce:
+        divergence = blocked = observed = None
+        first_failed, furthest = False, 9
+
+        def __init__(self):
+            self.stats, self.reorder = RefineStats(), None
+
+        def refine(self, steps, start, deadline=None, stall=None):
+            seen.append([s.pddl() for s in steps])
+            if len(seen) == 1:
+                self.reorder = (0, order, [], start)
+                return None
+            return [Segment([start], [links]) for _ in steps] if realised else None
+
+    ctx = _Context(view, domain, problem, OffersOnce(), time.monotonic() + 60, b)
+    result = SolveResult("unsolvable", 18)
+    done = Solver(None, None, config=SolveConfig(max_replans=0))._refine(ctx, plan, task.initial, [], [], 0, result)
+    assert seen[1] == [s.pddl() for s in order] and result.reorders == 1 and ctx.refiner.reorder is None
+    if realised:
+        assert [s.pddl() for s in done[0]] == seen[1]
+    else:
+        assert done is None
+    assert ctx.failed_at is None  # how far the other order got is no prefix of this plan (prefixes.py)
 
 
 @pytest.mark.slow
