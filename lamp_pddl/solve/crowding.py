@@ -37,6 +37,7 @@ class CrowdedPicks:
         return self._physical_bodies
 
     def _handles(self, step) -> set[str]:
+        """The physical bodies among ``step``'s objects."""
         return {self._body[o.name] for o in step.objects if self._body.get(o.name) in self._physical()}
 
     def _crowding(self, step, state, start) -> set[str]:
@@ -71,7 +72,9 @@ class CrowdedPicks:
         crowd = self._crowding(plan[i], states[i], states[0])
         if not crowd:
             return None
-        handled = lambda step, bodies: any(self._body.get(o.name) in bodies for o in step.objects)  # noqa: E731
+        def handled(step, bodies) -> bool:
+            return any(self._body.get(o.name) in bodies for o in step.objects)
+
         p = next((j for j in range(i) if handled(plan[j], crowd)), None)
         if p is None:
             return None
@@ -85,10 +88,10 @@ class CrowdedPicks:
             return None
         for e in range(i + 1, len(plan) + 1):
             steps = plan[s:e] + plan[p:s] + plan[e:]
-            key = tuple(op.pddl() for op in plan[:p] + steps)
-            if key in self._reordered:
+            if self._predict(steps, atoms) != want:
                 continue
-            if self._predict(steps, atoms) == want:
+            key = tuple(op.pddl() for op in plan[:p] + steps)
+            if key not in self._reordered:
                 self._reordered.add(key)
                 return p, steps
         return None

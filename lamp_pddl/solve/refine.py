@@ -22,7 +22,9 @@ For each plan step (paper App. F, STAMP-style):
 A step is accepted when the learned abstraction of the new state contains the step's add effects
 and none of its delete effects. Each step gets ``samples_per_step`` tries; when they run out the
 refiner backtracks to the previous step's next sample; ``None`` means the plan has no refinement
-within the budget. When a refined step leaves the world where the *rest of the plan* no longer
+within the budget. A step whose tries are all used while bodies earlier steps moved stand close to
+what it handles first offers the same steps in another order, for the solver to refine from
+there (:mod:`lamp_pddl.solve.crowding`). When a refined step leaves the world where the *rest of the plan* no longer
 applies (the learned effects missed a side effect), the step is sampled again up to
 ``divergence_retries`` times (another base pose of a whole-body reach may keep it); then
 refinement stops and reports the divergence, so the solver can replan from the abstraction of
@@ -42,8 +44,8 @@ import numpy as np
 from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
-from lamp_pddl.solve.crowding import CrowdedPicks
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.crowding import CrowdedPicks
 from lamp_pddl.solve.goalposes import GoalPoses
 from lamp_pddl.solve.motions import Motions, Segment
 from lamp_pddl.solve.predict import EffectPredictor
