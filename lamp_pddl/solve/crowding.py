@@ -17,14 +17,13 @@ refines it from that state, keeping the refined steps before it (:mod:`lamp_pddl
 Each order is offered once per solve. Nothing is assumed about the domain: which bodies crowd
 is measured, and whether the order works is the model's and then the refinement's call.
 
-Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses ``view``, ``cfg``, ``_body`` and
-``_links``).
+Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses ``view``, ``cfg``, ``_body``, ``_links``
+and ``predicted``).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from lamp_pddl.solve.repair import reset_atoms
 
 
 class CrowdedPicks:
@@ -54,16 +53,6 @@ class CrowdedPicks:
         close = np.linalg.norm(others[:, None, :] - at[None, :, :], axis=2).min(axis=1) < self.cfg.crowd_radius
         return {b for b, c in zip(moved, close) if c}
 
-    def _predict(self, steps: list, atoms: set) -> frozenset | None:
-        """The abstract state after ``steps`` from ``atoms`` (None: a step is not applicable)."""
-        atoms = set(atoms)
-        for step in steps:
-            if not self._named(step.preconditions) <= atoms or self._named(step.negative_preconditions) & atoms:
-                return None
-            gone, new = reset_atoms(step, atoms, self._body)
-            atoms = (atoms - self._named(step.delete_effects) - gone) | new | self._named(step.add_effects)
-        return frozenset(atoms)
-
     def _reorder(self, plan: list, i: int, states: list) -> tuple[int, list] | None:
         """``(p, steps)``: ``plan[p:]`` in an order that handles step ``i``'s bodies before the
         bodies crowding them (see the module docstring), or None."""
@@ -83,12 +72,13 @@ class CrowdedPicks:
         while s > p and handled(plan[s - 1], mine) and not handled(plan[s - 1], crowd):
             s -= 1
         atoms = set(self.view.abstract(states[p], self._links(states[p])))
-        want = self._predict(plan[p:], atoms)
+        memo: dict = {}  # the plan's steps, each named once for every order tried
+        want = self.predicted(plan[p:], atoms, True, memo)
         if want is None:
             return None
         for e in range(i + 1, len(plan) + 1):
             steps = plan[s:e] + plan[p:s] + plan[e:]
-            if self._predict(steps, atoms) != want:
+            if self.predicted(steps, atoms, True, memo) != want:
                 continue
             key = tuple(op.pddl() for op in plan[:p] + steps)
             if key not in self._reordered:

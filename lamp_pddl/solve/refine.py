@@ -252,13 +252,26 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
         """Is the rest of the plan applicable, step after step, from the learned abstraction of
         ``state``? (Not only the next step: a drive that leaves a can out of reach breaks the
         pick three steps later, and refining the steps in between would be wasted.)"""
-        atoms = set(self.view.abstract(state, self._links(state)))
+        return self.predicted(steps, set(self.view.abstract(state, self._links(state)))) is not None
+
+    def predicted(self, steps: list, atoms: set, negatives: bool = False, memo: dict | None = None) -> frozenset | None:
+        """The abstraction atoms after ``steps`` from ``atoms`` as the model predicts them; None
+        where a step's preconditions fail (its negative ones too with ``negatives``). ``memo``
+        keeps each step's atoms named across calls over the same steps."""
+        memo = {} if memo is None else memo
+        atoms = set(atoms)
         for step in steps:
-            if not self._named(step.preconditions) <= atoms:
-                return False
+            named = memo.get(id(step))
+            if named is None:
+                named = memo[id(step)] = (self._named(step.preconditions), self._named(step.negative_preconditions),
+                                          self._named(step.delete_effects), self._named(step.add_effects),
+                                          step)  # held, so that its id stays its own
+            pre, neg, dele, add, _ = named
+            if not pre <= atoms or (negatives and neg & atoms):
+                return None
             gone, new = reset_atoms(step, atoms, self._body)
-            atoms = (atoms - self._named(step.delete_effects) - gone) | new | self._named(step.add_effects)
-        return True
+            atoms = (atoms - dele - gone) | new | add
+        return frozenset(atoms)
 
     def _named(self, atoms) -> set:
         """Ground atoms of a plan step as abstraction atoms (over body names)."""
