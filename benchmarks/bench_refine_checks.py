@@ -7,6 +7,12 @@
    arm-only targets around the base (gripper level, 0.3-1.8 m away, every heading, 0.4-1.4 m
    high): how many it refuses, what an IK search costs on them, and how many of the refused
    ones IK reaches after all (must be 0: a refusal is meant to be sure).
+3. ``tool_collides`` (``backends/pinocchio/world.py``, before every collision-free IK): Keva,
+   Panda, a plank held in a face grasp 0-4 cm off its centre, stood on end at the test
+   structure's first slot in every turn of the plank: how many targets it refuses (the hand or
+   the plank in the table), microseconds per check (and the first after a grasp, which builds
+   the pairs' geometry data), what the IK search it saves costs, and how
+   many of the refused targets IK (without the check) reaches collision-free after all (must be 0).
 
 Threads are pinned to one (numbers are per core).
 Run: ``python benchmarks/bench_refine_checks.py [--targets N] [--calls N]``.
@@ -85,10 +91,60 @@ def bench_reach(task, n: int, seed: int = 0) -> dict:
                 reached_refused=reached_refused, kept=kept, reached_kept=reached_kept)
 
 
+def bench_tool(n: int, seed: int = 0) -> dict:
+    from lamp_pddl.backends.pinocchio.ik import solve_ik
+    from lamp_pddl.domains.keva import face_grasp
+    from lamp_pddl.domains.keva import structures as st
+
+    task = get_domain("keva").test_task("single_pi_3")
+    b = create_backend()
+    b.load(task.scene)
+    b.set_state(task.initial)
+    robot, world = b._need()
+    plank = "plank1"
+    slot = task.goal.anchor @ task.goal.slots[0][1]  # a leg on end
+    turns = [Pose((0.0, 0.0, 0.0), q) for q in ((0, 0, 0, 1), (1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0))]
+    rng = np.random.default_rng(seed)
+    cfg = IKConfig(seed=seed)
+    out = dict(n=0, refused=0, check_us=0.0, ik_ms=0.0, reached_refused=0, kept=0, reached_kept=0, rebuild_ms=0.0)
+    for _ in range(n):
+        grasp = face_grasp(float(rng.uniform(-0.04, 0.04)), float(rng.uniform(-np.pi, np.pi)), 0.017)
+        world.attach(plank, "gripper", grasp.inverse())
+        t = time.perf_counter()
+        world.tool_collides("gripper", slot @ grasp)  # the first check after a grasp builds its pair data
+        out["rebuild_ms"] += 1000 * (time.perf_counter() - t)
+        for turn in turns:
+            target = slot @ turn @ grasp
+            t = time.perf_counter()
+            hit = world.tool_collides("gripper", target)
+            out["check_us"] += 1e6 * (time.perf_counter() - t)
+            t = time.perf_counter()
+            try:
+                solve_ik(robot, "gripper", target, None, cfg, b._lower, b._upper,
+                         lambda qp: world.collides(qp, moving_only=True))
+                reached = True
+            except BackendError:
+                reached = False
+            out["n"] += 1
+            if hit:
+                out["refused"] += 1
+                out["ik_ms"] += 1000 * (time.perf_counter() - t)
+                out["reached_refused"] += reached
+            else:
+                out["kept"] += 1
+                out["reached_kept"] += reached
+        world.detach(plank, task.initial.poses[plank])
+    out["check_us"] /= max(1, out["n"])
+    out["rebuild_ms"] /= max(1, n)
+    out["ik_ms"] /= max(1, out["refused"])
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--targets", type=int, default=200, help="arm-only targets around the base")
     ap.add_argument("--calls", type=int, default=200, help="check_support calls per case")
+    ap.add_argument("--grasps", type=int, default=25, help="Keva face grasps (four turns each) for tool_collides")
     args = ap.parse_args()
     task = get_domain("cafe").test_task(2, 2, 0)
     print("check_support (Cafe can, per call)")
@@ -99,6 +155,12 @@ def main() -> None:
     print(f"  {r['n']} targets: {r['refused']} refused, an IK search on them {r['ik_ms']:.1f} ms each, "
           f"reached by IK anyway {r['reached_refused']} (must be 0)")
     print(f"  {r['kept']} kept: IK reached {r['reached_kept']} of them")
+    t = bench_tool(args.grasps)
+    print(f"tool_collides (Keva, Panda, a plank stood on end from a face grasp): {t['check_us']:.0f} us per check, "
+          f"{t['rebuild_ms']:.1f} ms for the first after each grasp (its pair data)")
+    print(f"  {t['n']} targets: {t['refused']} refused, an IK search on them {t['ik_ms']:.1f} ms each, "
+          f"reached collision-free by IK anyway {t['reached_refused']} (must be 0)")
+    print(f"  {t['kept']} kept: IK reached {t['reached_kept']} of them")
 
 
 if __name__ == "__main__":

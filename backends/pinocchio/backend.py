@@ -7,7 +7,7 @@ from typing import Sequence
 import numpy as np
 
 from lamp_pddl.backend import IKConfig, MotionConfig, ReleaseResult
-from lamp_pddl.errors import BackendError, GraspError, InputError, ReleaseError
+from lamp_pddl.errors import BackendError, GraspError, IKFailure, InputError, ReleaseError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import Scene, WorldState
 from lamp_pddl.support import SupportConfig, check_support
@@ -173,8 +173,12 @@ class PinocchioBackend:
         robot, world = self._need()
         if gripper not in robot.grippers:
             raise InputError("gripper", f"no gripper {gripper!r}", f"use one of {sorted(robot.grippers)}")
+        active = self._active(config.active_joints)
+        if config.collision_free and world.tool_collides(gripper, target):
+            # what is rigid with the tool meets the scene there: no restart can be clear
+            raise IKFailure(f"the hand, or what it holds, collides at {target} (before IK)", None, None)
         return solve_ik(robot, gripper, target, q_seed, config, self._lower, self._upper,
-                        lambda qp: world.collides(qp, moving_only=True), self._active(config.active_joints))
+                        lambda qp: world.collides(qp, moving_only=True), active)
 
     def _active(self, names: tuple[str, ...] | None) -> np.ndarray | None:
         if names is None:

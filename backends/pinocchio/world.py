@@ -104,6 +104,7 @@ class CollisionWorld:
             self.kind.append(MOVABLE)
             self.owner.append(m.name)
         self.gmodel = gm
+        self._tool_pin = robot.model.createData()  # tool_collides's joint placements
         n = len(self.kind)
         pairs: list[tuple[int, int]] = list(robot.self_pairs)
         for i in range(n):
@@ -165,6 +166,7 @@ class CollisionWorld:
                 if self.kind[i] == ROBOT and g.parentJoint in joints}
 
     def refresh_masks(self) -> None:
+        self._tool_cache: dict[tuple[int, float], object] = {}
         hand_block: set[tuple[int, int]] = set()
         for g, gripper in self.held.items():
             for h in self._hand_geoms(gripper):
@@ -226,6 +228,54 @@ class CollisionWorld:
         """:meth:`collides` checking every active pair, without the broad phase (the reference)."""
         cd = self.moving if moving_only else self.full
         return bool(pin.computeCollisions(self.model, self.data, self.gmodel, cd, qpin, True))
+
+    def tool_collides(self, gripper: str, tool: Pose, slack: float = 0.0005) -> bool:
+        """Does what is rigid with ``gripper``'s tool frame -- the link carrying it, the hand and
+        locked fingers, a held object -- meet a piece of scenery or a lying object when the tool
+        is at ``tool``, whatever the rest of the arm does? Then no configuration reaching
+        ``tool`` is collision-free, and IK need not try its restarts (a Keva leg stood on end
+        from a face grasp puts the Panda's wrist into the table: 21 descents per candidate).
+
+        Only those pairs are active in the geometry data it checks, each with the full mask's
+        margin less ``slack`` (m), so that a solution within IK's tolerance (0.1 mm, 1 mrad) of
+        ``tool`` is never refused here; the tool's joint is put where ``tool`` needs it and the
+        check runs in Pinocchio, as :meth:`collides` does."""
+        frame = self.model.frames[self.robot.grippers[gripper]]
+        gdata = self._tool_data(frame.parentJoint, slack)
+        if gdata is None:
+            return False
+        self._tool_pin.oMi[frame.parentJoint] = se3(tool) * frame.placement.inverse()
+        pin.updateGeometryPlacements(self.model, self._tool_pin, self.gmodel, gdata[0])
+        gdata[1].update(False)
+        return bool(pin.computeCollisions(gdata[1], True))
+
+    def _tool_data(self, joint: int, slack: float):
+        """Geometry data with only the active pairs of a geometry on ``joint`` and one standing
+        in the world (scenery, a lying object); None if there are none. Cached until the masks
+        change (a body held or let go)."""
+        key = (joint, slack)
+        if key not in self._tool_cache:
+            geoms = self.gmodel.geometryObjects
+            gdata = self.gmodel.createData()
+            any_pair = False
+            for k, (i, j) in enumerate(self.pairs):
+                rigid = [g for g in (i, j) if geoms[g].parentJoint == joint]
+                world = [g for g in (i, j) if geoms[g].parentJoint == 0 and self.kind[g] != ROBOT]
+                on = self.full.activeCollisionPairs[k] and len(rigid) == 1 and len(world) == 1
+                if on:
+                    any_pair = True
+                    gdata.activateCollisionPair(k)
+                    request = gdata.collisionRequests[k]
+                    request.security_margin = self.full.collisionRequests[k].security_margin - slack
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore", DeprecationWarning)
+                        request.enable_cached_gjk_guess = False
+                    request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+                else:
+                    gdata.deactivateCollisionPair(k)
+            manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(self.model, self.gmodel, gdata)
+            self._tool_cache[key] = (gdata, manager) if any_pair else None
+        return self._tool_cache[key]
 
     def colliding_pairs(self, qpin: np.ndarray) -> list[tuple[str, str]]:
         pin.computeCollisions(self.model, self.data, self.gmodel, self.full, qpin, False)

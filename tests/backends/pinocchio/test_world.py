@@ -177,3 +177,46 @@ def test_a_placement_becomes_the_pose_normalized_would_give():
         fast, slow = pose_of(m), Pose.normalized(m.translation, pin.SE3ToXYZQUAT(m)[3:])
         assert fast.position == slow.position and fast.quaternion == slow.quaternion
         assert fast.quaternion[3] >= 0.0
+
+
+@pytest.mark.parametrize("robot", ["panda", "tiago", "free_gripper"])
+def test_the_tool_check_refuses_only_tool_poses_no_configuration_reaches_clear(make_backend, robot):
+    """``tool_collides`` is sound for IK: at the tool pose of every collision-free
+    configuration it answers False, and where it answers True the configuration collides; both
+    answers occur, empty-handed and holding a body."""
+    import pinocchio as pin
+
+    from lamp_pddl.errors import IKFailure
+
+    b = make_backend(robot)
+    robot_model, world = b._need()
+    rng = np.random.default_rng(1)
+    home = np.array(b.home())
+    qs = [np.clip(home + rng.normal(0.0, 0.6, home.size), b._lower, b._upper) for _ in range(400)]
+    if robot == "tiago":  # the base near the table, so the arm meets it
+        for q in qs:
+            q[:3] = rng.uniform([0.0, -0.6, -0.5], [0.5, 0.6, 0.5])
+    counts = []
+    for phase in ("empty", "holding"):
+        if phase == "holding":
+            world.attach("can1", "gripper", Pose((0.0, 0.0, 0.1)))
+        refused = 0
+        for q in qs:
+            qp = robot_model.to_pin(q)
+            tool = world.frame_poses(qp, {"tool": robot_model.grippers["gripper"]})["tool"]
+            hit = world.tool_collides("gripper", tool)
+            gdata = world._tool_data(world.model.frames[
+                robot_model.grippers["gripper"]].parentJoint, 0.0005)[0]
+            assert hit == bool(pin.computeCollisions(world.gmodel, gdata, True))  # the broad phase, pair by pair
+            if not world.collides(qp, moving_only=True):
+                assert not hit, (phase, q)
+            if hit:
+                assert world.collides(qp, moving_only=True), (phase, q)
+                refused += 1
+        counts.append(refused)
+        if phase == "holding":
+            world.detach("can1", b.get_state().poses["can1"])
+    assert all(0 < n < len(qs) for n in counts), counts
+    block = b.scene.fixed_pose("block")
+    with pytest.raises(IKFailure, match="before IK"):
+        b.inverse_kinematics("gripper", Pose(block.position, TOP_DOWN))
