@@ -15,7 +15,7 @@
    many of the refused targets IK (without the check) reaches collision-free after all (must be 0).
 
 Threads are pinned to one (numbers are per core).
-Run: ``python benchmarks/bench_refine_checks.py [--targets N] [--calls N]``.
+Run: ``python benchmarks/bench_refine_checks.py [--targets N] [--calls N] [--grasps N]``.
 """
 import os
 
@@ -94,7 +94,6 @@ def bench_reach(task, n: int, seed: int = 0) -> dict:
 def bench_tool(n: int, seed: int = 0) -> dict:
     from lamp_pddl.backends.pinocchio.ik import solve_ik
     from lamp_pddl.domains.keva import face_grasp
-    from lamp_pddl.domains.keva import structures as st
 
     task = get_domain("keva").test_task("single_pi_3")
     b = create_backend()
