@@ -66,6 +66,18 @@ def coal_shape(shape: Shape, mesh_base: Path | None = None):
     raise TypeError(f"unsupported shape {shape!r}")
 
 
+def _set_request(request, margin: float) -> None:
+    """A pair's coal request: its security margin, and GJK from the default guess. Pinocchio
+    enables coal's cached GJK guess; with it a pair checked clear at one configuration was
+    reported clear again at a colliding one (coal 3.0.3, seen with box-box pairs). The flag is
+    deprecated, but setting gjk_initial_guess alone does not switch the cache off."""
+    request.security_margin = margin
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        request.enable_cached_gjk_guess = False
+    request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+
+
 class CollisionWorld:
     """Owns the combined geometry model and answers collision queries for pin configurations."""
 
@@ -125,16 +137,7 @@ class CollisionWorld:
         for k, (i, j) in enumerate(pairs):
             margin = 0.0 if ROBOT in (self.kind[i], self.kind[j]) else -contact_tolerance
             for cd in (self.full, self.moving):
-                request = cd.collisionRequests[k]
-                request.security_margin = margin
-                # Pinocchio enables coal's cached GJK guess; with it a pair checked clear at one
-                # configuration was reported clear again at a colliding one (coal 3.0.3, seen with
-                # box-box pairs): always start GJK from the default guess. The flag is deprecated
-                # but setting gjk_initial_guess alone does not switch the cache off.
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore", DeprecationWarning)
-                    request.enable_cached_gjk_guess = False
-                request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+                _set_request(cd.collisionRequests[k], margin)
         self.mount_disabled: set[int] = set()
         self.held: dict[int, str] = {}  # geometry index -> gripper
         self._disable_mounting_contacts(robot.to_pin(robot.home))
@@ -265,12 +268,7 @@ class CollisionWorld:
                 if on:
                     any_pair = True
                     gdata.activateCollisionPair(k)
-                    request = gdata.collisionRequests[k]
-                    request.security_margin = self.full.collisionRequests[k].security_margin - slack
-                    with warnings.catch_warnings():
-                        warnings.simplefilter("ignore", DeprecationWarning)
-                        request.enable_cached_gjk_guess = False
-                    request.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+                    _set_request(gdata.collisionRequests[k], self.full.collisionRequests[k].security_margin - slack)
                 else:
                     gdata.deactivateCollisionPair(k)
             manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(self.model, self.gmodel, gdata)
