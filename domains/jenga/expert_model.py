@@ -19,10 +19,10 @@ and its room-above rule covers them all (the other structures' slots stay empty)
 
 Hand-typing some forty slots and what lies above each would invite typos, so this module derives them
 from :mod:`structures` and prints both files; ``tests/test_expert.py`` checks the committed
-files are its output (``python -m lamp_pddl.domains.jenga.expert_model`` rewrites them). Blocks
-on end (arches, stonehenge, the arch on a tower) are not modelled: of such a goal the vocabulary
-expresses only the first block, at the marker (which stands on end with it), so the goal
-transcription reports the others as goals the model cannot say (``GoalTranscriptionError``).
+files are its output (``python -m lamp_pddl.domains.jenga.expert_model`` rewrites them). The
+structures with blocks on end (the arches; not the stonehenge) add their places, a second grasp
+and base relations about a marker on end (:mod:`end_slots`); :mod:`expert_actions` prints the
+actions of both.
 """
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ import numpy as np
 
 from lamp_pddl.geometry import Pose
 
-from lamp_pddl.domains.expert_files import action_text, target, write_model
+from lamp_pddl.domains.expert_files import target, write_model
 from lamp_pddl.domains.jenga import structures as st
 
 FLAT = tuple(n for n, (build, _) in sorted(st.TEST_STRUCTURES.items())
@@ -196,155 +196,27 @@ relations:
 
 
 def expert_yaml() -> str:
+    """The regions: the fixed ones, the base relations and side grasp of the arches
+    (:mod:`end_slots`), then every slot's (a flat slot the arches use another way too, as the
+    marker's own, gets the merged region of :func:`end_slots.place_boxes`)."""
+    from lamp_pddl.domains.jenga import end_slots as es
+
     slots, _ = model_slots()
-    return YAML_HEAD + "".join(_slot_region(k, s) for k, s in enumerate(slots, start=1))
-
-
-PDDL_HEAD = """\
-; Jenga, hand-written expert model (the STAMP baseline of the LAMP paper): towers, stacks,
-; pyramids and walls of flat blocks, built by Tiago from blocks lying in the supply.
-; WRITTEN BY domains/jenga/expert_model.py (python -m lamp_pddl.domains.jenga.expert_model); do not edit.
-; Relation names are lamp_pddl's vocabulary so the same solver runs it; expert.yaml holds the
-; hand-coded region (classifier and sampler) of every t1_t2_k with k >= 1:
-;   base_block_1     a block lying on the table in reach in front of the base, across its heading
-;   base_loc_1/2     the goal marker in reach of the base, along / across its heading
-;   base_gripper_1/2 the arm tucked (the start pose) / the hand raised to drive (empty or holding)
-;   gripper_block_1/2 the open hand on / the hand holding a block, palm down on its top face, fingers across
-;   table_block_1    the block lies flat on the table
-;   loc_block_k      the block lies at slot k of the structures about the marker (expert.yaml)
-;   t1_t2_0          in none of the pair's regions
-;   free_gripper_block_k  region k of the hand has room for a block (2: the hand is empty)
-;   free_loc_block_k      slot k is empty
-; A block comes from the supply (flat on the table at no slot) in one grasp (fingers across it, so
-; the base faces across the block at the pick and across the block's slot at the placement) and is
-; laid at a slot while the slots on it are empty: a block under another is laid first, so each is
-; laid on blocks already there; the order is the planner's choice. The robot drives with the hand
-; raised; a drive takes every other block and marker out of reach (forall/when); where one stays
-; in reach after all, the solver sees it in the refined state.
-(define (domain jenga_expert)
- (:requirements :strips :typing :conditional-effects)
- (:types base gripper table block loc)
-"""
-
-
-def _resets(blocks: str = "", locs: str = "", loc_relations=(1, 2)) -> str:
-    nb = "".join(f" (not (= ?o ?{v}))" for v in blocks.split())
-    nl = "".join(f" (not (= ?o ?{v}))" for v in locs.split())
-    out = [f"   (forall (?o - block) (when (and (base_block_1 ?b ?o){nb}) (and (not (base_block_1 ?b ?o)) "
-           f"(base_block_0 ?b ?o))))"]
-    out += [f"   (forall (?o - loc) (when (and (base_loc_{k} ?b ?o){nl}) (and (not (base_loc_{k} ?b ?o)) "
-            f"(base_loc_0 ?b ?o))))" for k in loc_relations]
-    return "\n" + "\n".join(out)
-
-
-def _predicates(n: int) -> str:
-    slots = " ".join(f"(loc_block_{k} ?m - loc ?p - block)" for k in range(n + 1))
-    free = " ".join(f"(free_loc_block_{k} ?m - loc)" for k in range(1, n + 1))
-    return (" (:predicates\n"
-            "  (base_block_0 ?b - base ?p - block) (base_block_1 ?b - base ?p - block)\n"
-            "  (base_loc_0 ?b - base ?m - loc) (base_loc_1 ?b - base ?m - loc) (base_loc_2 ?b - base ?m - loc)\n"
-            "  (base_gripper_0 ?b - base ?g - gripper) (base_gripper_1 ?b - base ?g - gripper) "
-            "(base_gripper_2 ?b - base ?g - gripper)\n"
-            "  (gripper_block_0 ?g - gripper ?p - block) (gripper_block_1 ?g - gripper ?p - block) "
-            "(gripper_block_2 ?g - gripper ?p - block)\n"
-            "  (table_block_0 ?t - table ?p - block) (table_block_1 ?t - table ?p - block)\n"
-            f"  {slots}\n"
-            "  (free_gripper_block_1 ?g - gripper) (free_gripper_block_2 ?g - gripper)\n"
-            f"  {free})\n")
-
-
-FIXED_ACTIONS = """
- ; raise the tucked arm (the start pose) to the driving pose
- (:action raise_arm
-  :parameters (?b - base ?g - gripper)
-  :precondition (and (base_gripper_1 ?b ?g) (free_gripper_block_2 ?g))
-  :effect (and (base_gripper_2 ?b ?g) (not (base_gripper_1 ?b ?g))))
-
- ; drive, empty-handed with the hand raised, until a block lying on the table is in reach
- (:action drive_to_block
-  :parameters (?b - base ?g - gripper ?p - block ?t - table)
-  :precondition (and (base_gripper_2 ?b ?g) (free_gripper_block_2 ?g) (table_block_1 ?t ?p))
-  :effect (and (base_block_1 ?b ?p) (not (base_block_0 ?b ?p))@RESETS_P@))
-
- ; the open hand goes down onto the top face of a block in the supply (on the table, at no slot)
- (:action approach
-  :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (base_block_1 ?b ?p) (base_gripper_2 ?b ?g) (gripper_block_0 ?g ?p) (free_gripper_block_1 ?g)
-                     (free_gripper_block_2 ?g) (table_block_1 ?t ?p) (loc_block_0 ?m ?p))
-  :effect (and (gripper_block_1 ?g ?p) (base_gripper_0 ?b ?g)
-               (not (gripper_block_0 ?g ?p)) (not (free_gripper_block_1 ?g)) (not (base_gripper_2 ?b ?g))))
-
- ; take hold
- (:action grasp
-  :parameters (?g - gripper ?p - block)
-  :precondition (and (gripper_block_1 ?g ?p) (free_gripper_block_2 ?g))
-  :effect (and (gripper_block_2 ?g ?p) (free_gripper_block_1 ?g) (not (gripper_block_1 ?g ?p)) (not (free_gripper_block_2 ?g))))
-
- ; pull the held block a few cm up off the table (straight up, out from between its neighbours)
- (:action pull_up
-  :parameters (?b - base ?g - gripper ?p - block ?t - table)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p) (base_block_1 ?b ?p))
-  :effect (and (table_block_0 ?t ?p) (base_block_0 ?b ?p) (not (table_block_1 ?t ?p)) (not (base_block_1 ?b ?p))))
-
- ; raise the held block to the driving pose
- (:action lift
-  :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_0 ?b ?g) (table_block_0 ?t ?p) (loc_block_0 ?m ?p))
-  :effect (and (base_gripper_2 ?b ?g) (not (base_gripper_0 ?b ?g))))
-
- ; drive, holding a block with the hand raised, until the marker is in reach along the base's heading
- ; (to lay the block across the marker)
- (:action drive_along_marker
-  :parameters (?b - base ?g - gripper ?p - block ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g))
-  :effect (and (base_loc_1 ?b ?m) (not (base_loc_0 ?b ?m)) (not (base_loc_2 ?b ?m))@RESETS_PM@))
-
- ; ... or across it (to lay the block along the marker)
- (:action drive_across_marker
-  :parameters (?b - base ?g - gripper ?p - block ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g))
-  :effect (and (base_loc_2 ?b ?m) (not (base_loc_0 ?b ?m)) (not (base_loc_1 ?b ?m))@RESETS_PM@))
-"""
-
-END_ACTIONS = """
- ; let go of a placed block
- (:action release
-  :parameters (?b - base ?g - gripper ?p - block)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_0 ?b ?g))
-  :effect (and (gripper_block_1 ?g ?p) (free_gripper_block_2 ?g) (not (gripper_block_2 ?g ?p)) (not (free_gripper_block_1 ?g))))
-
- ; raise the open hand from the block it let go of to the driving pose
- (:action retreat
-  :parameters (?b - base ?g - gripper ?p - block)
-  :precondition (and (gripper_block_1 ?g ?p) (free_gripper_block_2 ?g) (base_gripper_0 ?b ?g))
-  :effect (and (gripper_block_0 ?g ?p) (free_gripper_block_1 ?g) (base_gripper_2 ?b ?g)
-               (not (gripper_block_1 ?g ?p)) (not (base_gripper_0 ?b ?g))))
-)
-"""
-
-
-def _placement(slot: Slot, number: dict[Slot, int], above: list[Slot]) -> str:
-    k = number[slot]
-    on_table = slot.z < st.BH / 2
-    pre = ["(gripper_block_2 ?g ?p)", "(base_gripper_2 ?b ?g)", f"(base_loc_{1 if slot.across else 2} ?b ?m)",
-           "(loc_block_0 ?m ?p)", "(table_block_0 ?t ?p)", f"(free_loc_block_{k} ?m)"]
-    pre += [f"(free_loc_block_{number[t]} ?m)" for t in above]
-    add = [f"(loc_block_{k} ?m ?p)", "(base_gripper_0 ?b ?g)"] + (["(table_block_1 ?t ?p)"] if on_table else [])
-    dele = ["(loc_block_0 ?m ?p)", f"(free_loc_block_{k} ?m)", "(base_gripper_2 ?b ?g)"] \
-        + (["(table_block_0 ?t ?p)"] if on_table else [])
-    where = "on the table" if on_table else f"in layer {round(slot.z / st.BH)}"
-    room = f", while slots {', '.join(str(number[t]) for t in above)} on it are empty" if above else ""
-    return action_text(f"lay the held block at slot {k} ({where}){room}", f"place_at_slot_{k}",
-                       "?b - base ?g - gripper ?p - block ?t - table ?m - loc", pre, add, dele)
+    model = es.end_model()
+    number = model.number()
+    out = [YAML_HEAD, es.SIDE_REGIONS]
+    out += [es.base_region(k, r) for r, k in sorted(model.bases.items(), key=lambda item: item[1]) if k > 2]
+    for k, s in enumerate(slots, start=1):
+        place = es.flat_place(s)
+        out.append(es.place_region(k, model, place) if len(model.ways.get(place, ())) > 1 else _slot_region(k, s))
+    out += [es.place_region(number[p], model, p) for p in model.new]
+    return "".join(out)
 
 
 def expert_pddl() -> str:
-    slots, above = model_slots()
-    number = {s: k for k, s in enumerate(slots, start=1)}
-    fixed = FIXED_ACTIONS.replace("@RESETS_P@", _resets("p", "")).replace("@RESETS_PM@", _resets("p", "m"))
-    out = [PDDL_HEAD, _predicates(len(slots)), fixed] + [_placement(s, number, above[s]) for s in slots]
-    out.append(END_ACTIONS)
-    return "".join(out)
+    from lamp_pddl.domains.jenga.expert_actions import expert_pddl as pddl
+
+    return pddl()
 
 
 def write(directory: Path) -> None:

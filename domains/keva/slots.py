@@ -77,24 +77,24 @@ def structure_slots(name: str) -> list[Slot]:
     return [_slot(poses[0], p)[0] for p in poses]
 
 
-def z_range(pose: Pose) -> tuple[float, float]:
-    """The heights of the plank's bottom and top at ``pose`` (its box spans them)."""
-    reach = float(np.abs(pose.rotation()[2]) @ HALF)
+def z_range(pose: Pose, half: np.ndarray = HALF) -> tuple[float, float]:
+    """The heights of the plank's bottom and top at ``pose`` (its box, of half extents ``half``, spans them)."""
+    reach = float(np.abs(pose.rotation()[2]) @ half)
     return pose.position[2] - reach, pose.position[2] + reach
 
 
-def _footprint(pose: Pose) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _footprint(pose: Pose, half: np.ndarray = HALF) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The plank's footprint on the table: centre, unit axes (2, 2) and half extents (2,)."""
     r = pose.rotation()
     flat_axes = [a for a in range(3) if abs(r[2, a]) < 0.5]
     axes = r[:2, flat_axes].T
-    return np.asarray(pose.position[:2]), axes / np.linalg.norm(axes, axis=1, keepdims=True), HALF[flat_axes]
+    return np.asarray(pose.position[:2]), axes / np.linalg.norm(axes, axis=1, keepdims=True), half[flat_axes]
 
 
-def _overlap(a: Pose, b: Pose, margin: float = 0.001) -> bool:
+def _overlap(a: Pose, b: Pose, margin: float = 0.001, half: np.ndarray = HALF) -> bool:
     """Do two footprints overlap by more than ``margin`` along every separating axis (SAT)? (A
     negative margin: do they come within ``-margin`` of each other along every axis?)"""
-    (ca, ua, ha), (cb, ub, hb) = _footprint(a), _footprint(b)
+    (ca, ua, ha), (cb, ub, hb) = _footprint(a, half), _footprint(b, half)
     for axis in np.concatenate([ua, ub]):
         ra, rb = np.abs(ua @ axis) @ ha, np.abs(ub @ axis) @ hb
         if ra + rb - abs(float((cb - ca) @ axis)) <= margin:
@@ -117,9 +117,10 @@ HIGHER = 0.005
 """How much higher (m) than the top of the plank being put a plank's top must be to be in the way."""
 
 
-def lies_on(upper: Pose, lower: Pose) -> bool:
-    """Does ``upper`` rest on ``lower`` (its bottom at ``lower``'s top, their footprints overlapping)?"""
-    return abs(z_range(upper)[0] - z_range(lower)[1]) < 1e-3 and _overlap(upper, lower)
+def lies_on(upper: Pose, lower: Pose, half: np.ndarray = HALF) -> bool:
+    """Does ``upper`` rest on ``lower`` (its bottom at ``lower``'s top, their footprints overlapping)?
+    (``half``: the boxes' half extents; the Jenga model's blocks use it too.)"""
+    return abs(z_range(upper, half)[0] - z_range(lower, half)[1]) < 1e-3 and _overlap(upper, lower, half=half)
 
 
 @dataclass(frozen=True)

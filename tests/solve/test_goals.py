@@ -29,13 +29,13 @@ def test_a_goal_object_no_relation_names_is_an_error_naming_it():
     from lamp_pddl.solve.abstraction import TaskView
     from lamp_pddl.solve.goals import GoalTranscriptionError, transcribe
 
-    # the Jenga expert model has no blocks on end: of an arch it can say where the first leg
-    # goes (at the marker, which stands on end with it), not the other leg or the cross
-    task = get_domain("jenga").test_task("arch_3")
+    # the Jenga expert model does not know the stonehenge: of its legs it can say that they
+    # stand on end on the table, of its cross blocks nothing (every third block)
+    task = get_domain("jenga").test_task("stonehenge_18")
     b = create_backend()
     b.load(task.scene)
     view = TaskView.create(load_any_model("expert:jenga"), task.scene, b.link_frames, b.grippers)
-    with pytest.raises(GoalTranscriptionError, match="block2, block3"):
+    with pytest.raises(GoalTranscriptionError, match="block6, block9, block12, block15, block18"):
         transcribe(view, task, b.forward_kinematics(np.array(task.initial.joints)), np.random.default_rng(0))
 
 

@@ -69,11 +69,73 @@ relations:
     orientation: [0.0, 0.0, 0.0, 1.0]
     turn: any
     tolerance: 0.1
-  loc_block_1:
-    meaning: a slot of layer 0, (0.000, 0.000) m from the marker, along it
-    position: {low: [-0.0012, -0.0012, -0.0020], high: [0.0012, 0.0012, 0.0030]}
-    sample: {low: [-0.0005, -0.0005, 0.0002], high: [0.0005, 0.0005, 0.0008]}
+  base_block_2:
+    meaning: a block lying flat on the table in reach in front of the base, along the base's heading (for the side grasp)
+    position: {low: [0.50, -0.08, 0.46], high: [0.85, 0.08, 0.50]}
+    sample: {low: [0.58, -0.03, 0.475], high: [0.72, 0.03, 0.475]}
     orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.15
+  gripper_block_3:
+    meaning: the open hand at the side grasp, palm down on the block's top face 3.5 cm from one end, fingers along it to the other end
+    grasp: none
+    position: {low: [-0.003, 0.023, 0.030], high: [0.003, 0.027, 0.040]}
+    sample: {low: [-0.0005, 0.0245, 0.0345], high: [0.0005, 0.025, 0.0355]}
+    orientation: [0.5, -0.5, 0.5, 0.5]
+    tolerance: 0.1
+  gripper_block_4:
+    meaning: the hand holds the block at the side grasp
+    grasp: holding
+    position: {low: [-0.003, 0.023, 0.030], high: [0.003, 0.027, 0.040]}
+    sample: {low: [-0.0005, 0.0245, 0.0345], high: [0.0005, 0.025, 0.0355]}
+    orientation: [0.5, -0.5, 0.5, 0.5]
+    tolerance: 0.1
+  table_block_2:
+    meaning: the block stands on end on the table (any yaw)
+    position: {low: [-0.30, -0.47, 0.3040], high: [0.30, 0.47, 0.3100]}
+    orientation: [0.0, -0.70710678, 0.0, 0.70710678]
+    turn: any
+    tolerance: 0.1
+  base_loc_3:
+    meaning: the goal marker in reach of the base, lying flat, the base heading along its -x axis
+    position: {low: [0.30, -0.35, 0.44], high: [0.85, 0.35, 0.52]}
+    sample: {low: [0.35, -0.30, 0.475], high: [0.80, 0.30, 0.475]}
+    orientation: [0.00000000, 0.00000000, 1.00000000, 0.00000000]
+    tolerance: 0.15
+  base_loc_4:
+    meaning: the goal marker in reach of the base, on end, the base heading along its -y axis
+    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
+    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
+    orientation: [0.50000000, -0.50000000, 0.50000000, 0.50000000]
+    tolerance: 0.15
+  base_loc_5:
+    meaning: the goal marker in reach of the base, on end, the base heading along its -z axis
+    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
+    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
+    orientation: [0.00000000, -0.70710678, 0.00000000, 0.70710678]
+    tolerance: 0.15
+  base_loc_6:
+    meaning: the goal marker in reach of the base, on end, the base heading along its +z axis
+    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
+    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
+    orientation: [0.70710678, 0.00000000, 0.70710678, 0.00000000]
+    tolerance: 0.15
+  base_loc_7:
+    meaning: the goal marker in reach of the base, lying flat, the base heading along its +y axis
+    position: {low: [0.30, -0.35, 0.44], high: [0.85, 0.35, 0.52]}
+    sample: {low: [0.35, -0.30, 0.475], high: [0.80, 0.30, 0.475]}
+    orientation: [0.00000000, 0.00000000, -0.70710678, 0.70710678]
+    tolerance: 0.15
+  base_loc_8:
+    meaning: the goal marker in reach of the base, on end, the base heading along its +y axis
+    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
+    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
+    orientation: [-0.50000000, -0.50000000, -0.50000000, 0.50000000]
+    tolerance: 0.15
+  loc_block_1:
+    meaning: the block stands on end (the marker on end) or lies flat (the marker lying flat) at a place of level 0, (0.000, 0.000, 0.000) m from the marker
+    position: {low: [-0.0020, -0.0012, -0.0020], high: [0.0030, 0.0012, 0.0030]}
+    sample: {low: [0.0002, -0.0005, 0.0002], high: [0.0005, 0.0005, 0.0005]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
     tolerance: 0.05
   loc_block_2:
     meaning: a slot of layer 0, (0.154, 0.000) m from the marker, along it
@@ -320,4 +382,100 @@ relations:
     position: {low: [0.0508, 0.0508, 0.2080], high: [0.0532, 0.0532, 0.2186]}
     sample: {low: [0.0515, 0.0515, 0.2158], high: [0.0525, 0.0525, 0.2164]}
     orientation: [0.0, 0.0, 0.70710678, 0.70710678]
+    tolerance: 0.05
+  loc_block_43:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, -0.340, -0.114) m from the marker
+    position: {low: [-0.0020, -0.3412, -0.1152], high: [0.0030, -0.3388, -0.1128]}
+    sample: {low: [0.0002, -0.3405, -0.1145], high: [0.0008, -0.3395, -0.1135]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_44:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, -0.340, 0.000) m from the marker
+    position: {low: [-0.0020, -0.3412, -0.0012], high: [0.0030, -0.3388, 0.0012]}
+    sample: {low: [0.0002, -0.3405, -0.0005], high: [0.0008, -0.3395, 0.0005]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_45:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, -0.170, -0.114) m from the marker
+    position: {low: [-0.0020, -0.1712, -0.1152], high: [0.0030, -0.1688, -0.1128]}
+    sample: {low: [0.0002, -0.1705, -0.1145], high: [0.0008, -0.1695, -0.1135]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_46:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, -0.170, 0.000) m from the marker
+    position: {low: [-0.0020, -0.1712, -0.0012], high: [0.0030, -0.1688, 0.0012]}
+    sample: {low: [0.0002, -0.1705, -0.0005], high: [0.0008, -0.1695, 0.0005]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_47:
+    meaning: the block stands on end (the marker lying flat) at a place of level 2, (0.000, -0.005, 0.121) m from the marker
+    position: {low: [-0.0012, -0.0062, 0.1190], high: [0.0012, -0.0038, 0.1256]}
+    sample: {low: [-0.0005, -0.0055, 0.1228], high: [0.0005, -0.0045, 0.1234]}
+    orientation: [-0.50000000, -0.50000000, -0.50000000, 0.50000000]
+    tolerance: 0.05
+  loc_block_48:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.000, -0.114) m from the marker
+    position: {low: [-0.0020, -0.0012, -0.1152], high: [0.0030, 0.0012, -0.1128]}
+    sample: {low: [0.0002, -0.0005, -0.1145], high: [0.0008, 0.0005, -0.1135]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_49:
+    meaning: the block stands on end (the marker lying flat) at a place of level 2, (0.000, 0.109, 0.121) m from the marker
+    position: {low: [-0.0012, 0.1078, 0.1190], high: [0.0012, 0.1102, 0.1256]}
+    sample: {low: [-0.0005, 0.1085, 0.1228], high: [0.0005, 0.1095, 0.1234]}
+    orientation: [-0.50000000, -0.50000000, -0.50000000, 0.50000000]
+    tolerance: 0.05
+  loc_block_50:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.140, -0.114) m from the marker
+    position: {low: [-0.0020, 0.1388, -0.1152], high: [0.0030, 0.1412, -0.1128]}
+    sample: {low: [0.0002, 0.1395, -0.1145], high: [0.0008, 0.1405, -0.1135]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_51:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.140, 0.000) m from the marker
+    position: {low: [-0.0020, 0.1388, -0.0012], high: [0.0030, 0.1412, 0.0012]}
+    sample: {low: [0.0002, 0.1395, -0.0005], high: [0.0008, 0.1405, 0.0005]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_52:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, -0.340, -0.057) m from the marker
+    position: {low: [0.0890, -0.3412, -0.0582], high: [0.0948, -0.3388, -0.0558]}
+    sample: {low: [0.0920, -0.3405, -0.0575], high: [0.0926, -0.3395, -0.0565]}
+    orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
+    tolerance: 0.05
+  loc_block_53:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, -0.170, -0.057) m from the marker
+    position: {low: [0.0890, -0.1712, -0.0582], high: [0.0948, -0.1688, -0.0558]}
+    sample: {low: [0.0920, -0.1705, -0.0575], high: [0.0926, -0.1695, -0.0565]}
+    orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
+    tolerance: 0.05
+  loc_block_54:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.000, -0.057) m from the marker
+    position: {low: [0.0890, -0.0012, -0.0582], high: [0.0948, 0.0012, -0.0558]}
+    sample: {low: [0.0920, -0.0005, -0.0575], high: [0.0926, 0.0005, -0.0565]}
+    orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
+    tolerance: 0.05
+  loc_block_55:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.140, -0.057) m from the marker
+    position: {low: [0.0890, 0.1388, -0.0582], high: [0.0948, 0.1412, -0.0558]}
+    sample: {low: [0.0920, 0.1395, -0.0575], high: [0.0926, 0.1405, -0.0565]}
+    orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
+    tolerance: 0.05
+  loc_block_56:
+    meaning: the block stands on end (the marker on end) at a place of level 2, (0.182, 0.000, -0.114) m from the marker
+    position: {low: [0.1800, -0.0012, -0.1152], high: [0.1866, 0.0012, -0.1128]}
+    sample: {low: [0.1838, -0.0005, -0.1145], high: [0.1844, 0.0005, -0.1135]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_57:
+    meaning: the block stands on end (the marker on end) at a place of level 2, (0.182, 0.000, 0.000) m from the marker
+    position: {low: [0.1800, -0.0012, -0.0012], high: [0.1866, 0.0012, 0.0012]}
+    sample: {low: [0.1838, -0.0005, -0.0005], high: [0.1844, 0.0005, 0.0005]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_58:
+    meaning: the block lies flat (the marker on end) at a place of level 3, (0.273, 0.000, -0.057) m from the marker
+    position: {low: [0.2710, -0.0012, -0.0582], high: [0.2784, 0.0012, -0.0558]}
+    sample: {low: [0.2756, -0.0005, -0.0575], high: [0.2762, 0.0005, -0.0565]}
+    orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
     tolerance: 0.05
