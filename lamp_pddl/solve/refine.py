@@ -48,6 +48,7 @@ from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.crowding import CrowdedPicks
 from lamp_pddl.solve.goalposes import GoalPoses
 from lamp_pddl.solve.motions import Motions, Segment
+from lamp_pddl.solve.parking import COLLIDED, ParkingCheck
 from lamp_pddl.solve.predict import EffectPredictor
 from lamp_pddl.solve.reach import MobileReach
 from lamp_pddl.solve.regrasp import RegraspReach
@@ -111,7 +112,8 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, SideEffects, EffectPredictor, CrowdedPicks):
+class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, SideEffects, EffectPredictor, CrowdedPicks,
+              ParkingCheck):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig(),
                  goal_poses: dict[str, Pose] | None = None):
         self.backend = backend
@@ -142,9 +144,12 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
         self._reordered: set = set()
         self.blocked = None
         """The plan step that cannot follow its predecessor (:mod:`lamp_pddl.solve.blocked`):
-        every try of the predecessor had samples with its own effects, none with this step's."""
+        every try of the predecessor had samples with its own effects, none with this step's;
+        or a drive no base pose realises from any state (:mod:`~lamp_pddl.solve.parking`)."""
         self._samples_nothing = False
         """Whether the try just made had nothing to sample (a release)."""
+        self._parked_out, self._unparkable = {}, False
+        """Drives whose every base pose met the scenery (:mod:`~lamp_pddl.solve.parking`)."""
         self._then = [0, 0]
         """Candidates of the current try with their own predicted effects, and with the
         following release's too (see :meth:`_predicted_many`)."""
@@ -205,10 +210,14 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
             self.stats.samples += 1
             self.at = (i, n)
             self._then = [0, 0]
-            self._samples_nothing = False
+            self._samples_nothing = self._unparkable = False
             seg = self._attempt(plan[i], states[i], later[i],
                                 self._release_adds(plan[i + 1], states[i]) if i + 1 < n else None,
                                 self._look_ahead(plan, i, states[i]), self._regrasp_after(plan, i, states[i]))
+            if seg is None and self._unparkable:  # no base pose can realise it, from any state
+                self.blocked = plan[i]
+                self.divergence = (sum(len(x.states) for x in segments), list(segments), states[i])
+                return None
             if seg is None:
                 blocked[i] += self._then[0] > 0 and self._then[1] == 0
                 if self._samples_nothing:  # a failed release fails alike on every try: back up now
@@ -336,13 +345,17 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
                 poses = self._ordered(step, state, target, kind, keep, then, after, prefer)
                 if kind == "move" and regrasp is not None:
                     poses = self._regrasp_first(poses, state, regrasp)
-                for pose in poses:
+                collided, tried = self.stats.failures.get(COLLIDED, 0), 0
+                for tried, pose in enumerate(poses, start=1):
                     if self._out_of_time():
                         return None
                     seg = self._drive(pose) if kind == "drive" else self._move(pose)
                     if seg is not None and self.accepted(step, seg.states[-1], keep):
                         return seg
                     self.backend.set_state(state)
+                if kind == "drive" and not self._keeps_base_region(keep, held):
+                    collided = self.stats.failures.get(COLLIDED, 0) - collided
+                    self._unparkable = self._parked_out_now(step, tried, collided)
                 if kind == "move" and self._base_joints():
                     # keeping where the base stands first; else anywhere (the rest-of-plan
                     # check then replans from what the world is, as before)
