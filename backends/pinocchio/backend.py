@@ -15,7 +15,7 @@ from lamp_pddl.support import SupportConfig, check_support
 from lamp_pddl.backends.pinocchio.ik import solve_ik
 from lamp_pddl.backends.pinocchio.motion import plan_path
 from lamp_pddl.backends.pinocchio.robots import ROBOT_BUILDERS, RobotModel, build_robot
-from lamp_pddl.backends.pinocchio.world import CollisionWorld, se3
+from lamp_pddl.backends.pinocchio.world import CollisionWorld
 
 WORKSPACE_MARGIN = 1.0
 """How far (m) beyond the scenery's bounding box a mobile or free-flying robot may go."""
