@@ -36,7 +36,7 @@ from lamp_pddl.geometry import Pose, matrix_to_quat
 
 from lamp_pddl.domains.jenga import expert_model as em
 from lamp_pddl.domains.jenga import structures as st
-from lamp_pddl.domains.keva.slots import SYMMETRIES, lies_on
+from lamp_pddl.domains.keva.slots import SYMMETRIES, lies_on, way_boxes
 
 HALF = np.array([st.BL, st.BW, st.BH]) / 2
 ARCHES = tuple(n for n in sorted(st.TEST_STRUCTURES) if n not in em.FLAT and n != "stonehenge_18")
@@ -194,23 +194,11 @@ def place_boxes(place: Place, ways: tuple[Way, ...], level: int) -> tuple[tuple[
     above it and the rise), along the world vertical of each way: a place of several ways
     classifies what any would and samples what all would (the Keva model's rule)."""
     rise = level * em.LAYER_RISE
-    pos = np.array(place.position)
-    classify, sample = [], []
-    for way in ways:
-        up = np.array(way.up)
-        vertical, across = np.abs(up), 1.0 - np.abs(up)
-
-        def box(lo_up: float, hi_up: float, half_across: float):
-            centre = pos + up * (lo_up + hi_up) / 2
-            half = across * half_across + vertical * (hi_up - lo_up) / 2
-            return centre - half, centre + half
-        classify.append(box(-0.002, 0.003 + rise, CLASSIFY_ACROSS))
-        sample.append(box(0.0002 + rise, 0.0008 + rise, SAMPLE_ACROSS))
-    c = (np.min([lo for lo, _ in classify], axis=0), np.max([hi for _, hi in classify], axis=0))
-    s = (np.max([lo for lo, _ in sample], axis=0), np.min([hi for _, hi in sample], axis=0))
-    if np.any(s[1] < s[0]):
-        raise ValueError(f"{place}: its ways {ways} sample no common pose")
-    return c, s
+    try:
+        return way_boxes(np.array(place.position), [w.up for w in ways], (-0.002, 0.003 + rise, CLASSIFY_ACROSS),
+                         (0.0002 + rise, 0.0008 + rise, SAMPLE_ACROSS))
+    except ValueError:
+        raise ValueError(f"{place}: its ways {ways} sample no common pose") from None
 
 
 def _box(lo: np.ndarray, hi: np.ndarray) -> str:

@@ -207,20 +207,29 @@ def region_boxes(model: SlotModel, s: Slot) -> tuple[tuple[np.ndarray, np.ndarra
     goal configuration's) to 3 mm above the rise, and POSITION_SLACK across. A slot of several
     ways classifies what any of them would and samples what all of them would."""
     rise = model.level[s] * LEVEL_RISE
-    pos = np.array(s.position)
-    classify, sample = [], []
-    for way in model.ways[s]:
-        up = np.array(way.up)
-        vertical, across = np.abs(up), 1.0 - np.abs(up)
+    try:
+        return way_boxes(np.array(s.position), [w.up for w in model.ways[s]], (-0.0015, rise + 0.003, POSITION_SLACK),
+                         (GAP[0] + rise, GAP[1] + rise, 0.0005))
+    except ValueError:
+        raise ValueError(f"slot {s}: its ways {model.ways[s]} sample no common pose") from None
 
-        def box(lo_up: float, hi_up: float, half_across: float):
+
+def way_boxes(pos: np.ndarray, ups, classify: tuple[float, float, float], sample: tuple[float, float, float]):
+    """Classifier and sampler boxes (low, high) about ``pos`` for the world verticals ``ups`` of a
+    slot's ways: each box spans ``(below, above, half width across)`` along and across each
+    vertical; the classifier is their union, the sampler their intersection (ValueError if empty).
+    The Jenga model's places use it too."""
+    boxes = {"classify": [], "sample": []}
+    for up in ups:
+        up = np.array(up)
+        vertical, across = np.abs(up), 1.0 - np.abs(up)
+        for kind, (lo_up, hi_up, half_across) in (("classify", classify), ("sample", sample)):
             centre = pos + up * (lo_up + hi_up) / 2
             half = across * half_across + vertical * (hi_up - lo_up) / 2
-            return centre - half, centre + half
-        classify.append(box(-0.0015, rise + 0.003, POSITION_SLACK))
-        sample.append(box(GAP[0] + rise, GAP[1] + rise, 0.0005))
-    c = (np.min([lo for lo, _ in classify], axis=0), np.max([hi for _, hi in classify], axis=0))
-    d = (np.max([lo for lo, _ in sample], axis=0), np.min([hi for _, hi in sample], axis=0))
+            boxes[kind].append((centre - half, centre + half))
+    c, d = boxes["classify"], boxes["sample"]
+    c = (np.min([lo for lo, _ in c], axis=0), np.max([hi for _, hi in c], axis=0))
+    d = (np.max([lo for lo, _ in d], axis=0), np.min([hi for _, hi in d], axis=0))
     if np.any(d[1] < d[0]):
-        raise ValueError(f"slot {s}: its ways {model.ways[s]} sample no common pose")
+        raise ValueError("the ways sample no common pose")
     return c, d
