@@ -19,20 +19,19 @@ For each plan step (paper App. F, STAMP-style):
   where the base stands drives the base first, to where whole-body IK (seeded from the learned
   base-object region) puts it, then moves the arm (:mod:`lamp_pddl.solve.reach`).
 
-A step is accepted when the learned abstraction of the new state contains the step's add effects
-and none of its delete effects. Each step gets ``samples_per_step`` tries; when they run out the
-refiner backtracks to the previous step's next sample; ``None`` means the plan has no refinement
-within the budget. A step whose tries are all used while bodies earlier steps moved stand close to
-what it handles first offers the same steps in another order, for the solver to refine from
-there (:mod:`lamp_pddl.solve.crowding`). When a refined step leaves the world where the *rest of the plan* no longer
-applies (the learned effects missed a side effect), the step is sampled again up to
-``divergence_retries`` times (another base pose of a whole-body reach may keep it); then
-refinement stops and reports the divergence, so the solver can replan from the abstraction of
-the real state. A drive must keep
-what later steps need from the base; when no base pose does and what it loses lifts to a reset
-of the action (:mod:`lamp_pddl.solve.repair`), the drive is taken and reported for the solver
-to repair the action and replan. Candidate targets come from
-:mod:`lamp_pddl.solve.targets`. Every motion comes from the backend's motion planner.
+A step is accepted when the learned abstraction of the new state contains the step's add effects and
+none of its delete effects (:mod:`lamp_pddl.solve.acceptance`). Each step gets ``samples_per_step``
+tries; when they run out the refiner backtracks to the previous step's next sample; ``None`` means
+the plan has no refinement within the budget. A step whose tries are all used while bodies earlier
+steps moved stand close to what it handles first offers the same steps in another order, for the
+solver to refine from there (:mod:`lamp_pddl.solve.crowding`). When a refined step leaves the world
+where the *rest of the plan* no longer applies (the learned effects missed a side effect), the step
+is sampled again up to ``divergence_retries`` times (another base pose of a whole-body reach may
+keep it); then refinement stops and reports the divergence, so the solver can replan from the
+abstraction of the real state. A drive must keep what later steps need from the base; when no base
+pose does and what it loses lifts to a reset of the action (:mod:`lamp_pddl.solve.repair`), the
+drive is taken and reported for the solver to repair the action and replan. Candidate targets come
+from :mod:`lamp_pddl.solve.targets`. Every motion comes from the backend's motion planner.
 """
 from __future__ import annotations
 
@@ -45,6 +44,7 @@ from lamp_pddl.errors import BackendError, GraspError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.acceptance import StepAcceptance
 from lamp_pddl.solve.crowding import CrowdedPicks
 from lamp_pddl.solve.goalposes import GoalPoses
 from lamp_pddl.solve.motions import Motions, Segment
@@ -52,7 +52,6 @@ from lamp_pddl.solve.parking import COLLIDED, ParkingCheck
 from lamp_pddl.solve.predict import EffectPredictor
 from lamp_pddl.solve.reach import MobileReach
 from lamp_pddl.solve.regrasp import RegraspReach
-from lamp_pddl.solve.repair import reset_atoms
 from lamp_pddl.solve.sideeffects import SideEffects
 from lamp_pddl.solve.targets import TargetSampler
 
@@ -112,8 +111,8 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, SideEffects, EffectPredictor, CrowdedPicks,
-              ParkingCheck):
+class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, SideEffects,
+              EffectPredictor, CrowdedPicks, ParkingCheck):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig(),
                  goal_poses: dict[str, Pose] | None = None):
         self.backend = backend
@@ -257,52 +256,6 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
     def _links(self, state: WorldState) -> dict[str, Pose]:
         return self.backend.forward_kinematics(np.array(state.joints))
 
-    def rest_applicable(self, steps: list, state: WorldState) -> bool:
-        """Is the rest of the plan applicable, step after step, from the learned abstraction of
-        ``state``? (Not only the next step: a drive that leaves a can out of reach breaks the
-        pick three steps later, and refining the steps in between would be wasted.)"""
-        return self.predicted(steps, set(self.view.abstract(state, self._links(state)))) is not None
-
-    def predicted(self, steps: list, atoms: set, negatives: bool = False, memo: dict | None = None) -> frozenset | None:
-        """The abstraction atoms after ``steps`` from ``atoms`` as the model predicts them; None
-        where a step's preconditions fail (its negative ones too with ``negatives``). ``memo``
-        keeps each step's atoms named across calls over the same steps."""
-        memo = {} if memo is None else memo
-        atoms = set(atoms)
-        for step in steps:
-            named = memo.get(id(step))
-            if named is None:
-                named = memo[id(step)] = (self._named(step.preconditions), self._named(step.negative_preconditions),
-                                          self._named(step.delete_effects), self._named(step.add_effects),
-                                          step)  # held, so that its id stays its own
-            pre, neg, dele, add, _ = named
-            if not pre <= atoms or (negatives and neg & atoms):
-                return None
-            gone, new = reset_atoms(step, atoms, self._body)
-            atoms = (atoms - dele - gone) | new | add
-        return frozenset(atoms)
-
-    def _named(self, atoms) -> set:
-        """Ground atoms of a plan step as abstraction atoms (over body names)."""
-        return {(a.predicate.name, tuple(self._body[o.name] for o in a.objects)) for a in atoms}
-
-    def _needed_later(self, plan: list) -> list[set]:
-        """Per step, the atoms later steps rely on that no step in between establishes."""
-        out: list[set] = [set() for _ in plan]
-        need: set = set()
-        for i in range(len(plan) - 1, -1, -1):
-            out[i] = set(need)
-            need = (need - self._named(plan[i].add_effects)) | self._named(plan[i].preconditions)
-        return out
-
-    def accepted(self, step, state: WorldState, keep: set = frozenset()) -> bool:
-        """The step's add effects hold, none of its deletes, and ``keep`` (atoms later steps
-        rely on, true before the step) still holds."""
-        return self._holds(step, self.view.abstract(state, self._links(state)), keep)
-
-    def _holds(self, step, atoms, keep: set = frozenset()) -> bool:
-        return (self._named(step.add_effects) | set(keep)) <= atoms and not (self._named(step.delete_effects) & atoms)
-
     # ------------------------------------------------------------------ one try
     def _attempt(self, step, state: WorldState, later: set = frozenset(), then: set | None = None,
                  after=None, regrasp=None) -> Segment | None:
@@ -376,18 +329,6 @@ class Refiner(TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, Side
             self.stats.fail("abstraction after the step misses its effects")
             return None
         return seg
-
-    def _carried_aside(self, keep: set, held: str | None) -> set:
-        """``keep`` without where the carried body is relative to bodies that stay put.
-
-        It rides along, so no drive keeps "the can on the counter" for a later pick that the
-        plan thinks it can repeat (the learned drive does not say the can left). Such a drive
-        is taken, and the rest-of-plan check sends the solver to replan from where the can
-        really is; kept, every sample of a 16-can Cafe drive failed and the refiner
-        backtracked over the grasp before it for half a minute."""
-        if held is None:
-            return set(keep)
-        return {a for a in keep if held not in a[1] or not any(self._stays(b, held) for b in a[1])}
 
     def _grasp(self, step, state: WorldState, obj: str) -> Segment | None:
         """Attach ``obj``, first moving to a learned grasp pose if the gripper is not at one.

@@ -170,7 +170,8 @@ class _Context:
     dead_start: tuple | None = None
     """(state, step) of the last refinement that failed at its first step (see :meth:`Replanning._refine`)."""
     failed_at: int | None = None
-    """The furthest step of the top-level plan whose refinement just failed on its own (see :meth:`Replanning._refine`)."""
+    """The furthest step of the top-level plan whose refinement just failed on its own (see
+    :meth:`Replanning._refine`)."""
 
 
 def _count(times: dict, since: float) -> None:
