@@ -22,7 +22,6 @@ from __future__ import annotations
 import io
 import json
 import re
-import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator, Mapping
@@ -30,7 +29,7 @@ from typing import Any, Iterator, Mapping
 import numpy as np
 
 from lamp_pddl.errors import InputError
-from lamp_pddl.files import write_atomic
+from lamp_pddl.files import read_npz, write_atomic
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import Scene, WorldState
 
@@ -123,15 +122,7 @@ class Trajectory:
     def load(path: str | Path) -> "Trajectory":
         """Read a trajectory ``.npz``; any defect raises InputError naming the file and array."""
         path = Path(path)
-        try:
-            with np.load(path, allow_pickle=False) as z:
-                arrays = {k: z[k] for k in z.files}
-        except FileNotFoundError:
-            raise InputError("", "file not found", "check the path", str(path)) from None
-        except (zipfile.BadZipFile, OSError, ValueError, EOFError) as exc:
-            raise InputError("", f"not a readable .npz ({type(exc).__name__}: {exc})",
-                             "the file is truncated or corrupt: delete it and regenerate/re-record it",
-                             str(path)) from None
+        arrays = read_npz(path, "the file is truncated or corrupt: delete it and regenerate/re-record it")
         try:
             return _from_arrays(arrays)
         except InputError as err:

@@ -47,7 +47,8 @@ class InputError(LampError, ValueError):
 
     def _message(self) -> str:
         where = f"{self.source}: " if self.source else ""
-        return f"{where}{self.field}: {self.problem} (fix: {self.fix})"
+        field = f"{self.field}: " if self.field else ""
+        return f"{where}{field}{self.problem} (fix: {self.fix})"
 
     def within(self, prefix: str | None = None, source: str | None = None) -> "InputError":
         """The same error with its field nested under ``prefix`` and/or a source file."""

@@ -9,9 +9,11 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+import zipfile
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from lamp_pddl.errors import InputError
@@ -55,6 +57,32 @@ def read_mapping(path: str | Path) -> dict[str, Any]:
         raise InputError("", f"expected a mapping at the top level, got {type(data).__name__}",
                          "the file must start with key: value lines", str(path))
     return data
+
+
+NPZ_SIGNATURE = b"PK\x03\x04"
+"""The zip local-file header every ``.npz`` starts with (numpy reads anything else as a pickle)."""
+
+
+def read_npz(path: str | Path, fix: str) -> dict[str, np.ndarray]:
+    """Every array of a ``.npz`` file, loaded without pickles; defects raise InputError naming the file.
+
+    numpy takes a file that is neither a zip nor a ``.npy`` for a pickle and refuses it with a
+    message about pickled data, which misleads about a truncated or foreign file; the signature is
+    checked first so the error says what the file is not. ``fix`` tells the user how to get a good
+    file back (which command writes it)."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError("", "file not found", "check the path", str(path))
+    with open(path, "rb") as fh:
+        head = fh.read(len(NPZ_SIGNATURE))
+    if head != NPZ_SIGNATURE:
+        what = "empty" if not head else "not an .npz archive (a .npz is a zip of .npy arrays)"
+        raise InputError("", what, fix, str(path))
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except (zipfile.BadZipFile, OSError, ValueError, EOFError, KeyError) as exc:
+        raise InputError("", f"not a readable .npz ({type(exc).__name__}: {exc})", fix, str(path)) from None
 
 
 def load_scene(path: str | Path) -> Scene:

@@ -57,3 +57,32 @@ def test_atomic_write_keeps_old_file_on_failure(tmp_path, monkeypatch):
         write_atomic(target, "new")
     assert target.read_text() == "old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.txt"]
+
+
+def test_read_npz_says_what_a_foreign_or_empty_file_is(tmp_path):
+    import numpy as np
+
+    from lamp_pddl.files import read_npz
+
+    good = tmp_path / "good.npz"
+    np.savez(good, a=np.arange(3))
+    assert list(read_npz(good, "regenerate it")["a"]) == [0, 1, 2]
+    (tmp_path / "text.npz").write_text("garbage\n")
+    with pytest.raises(InputError) as info:
+        read_npz(tmp_path / "text.npz", "regenerate it")
+    # numpy alone would call this "pickled (object) data"
+    assert "not an .npz archive" in str(info.value) and "pickle" not in str(info.value)
+    assert str(info.value).startswith(f"{tmp_path / 'text.npz'}: not an .npz")
+    (tmp_path / "empty.npz").write_bytes(b"")
+    with pytest.raises(InputError, match="empty .fix: regenerate it"):
+        read_npz(tmp_path / "empty.npz", "regenerate it")
+    (tmp_path / "cut.npz").write_bytes(good.read_bytes()[:40])
+    with pytest.raises(InputError, match="not a readable .npz"):
+        read_npz(tmp_path / "cut.npz", "regenerate it")
+    with pytest.raises(InputError, match="file not found"):
+        read_npz(tmp_path / "none.npz", "regenerate it")
+
+
+def test_an_error_without_a_field_names_only_the_file():
+    assert str(InputError("", "file not found", "check the path", "a.npz")) == "a.npz: file not found (fix: check the path)"
+    assert str(InputError("x.y", "bad", "fix it", "a.yaml")) == "a.yaml: x.y: bad (fix: fix it)"

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from lamp_pddl.errors import InputError
-from lamp_pddl.files import read_mapping
+from lamp_pddl.files import read_mapping, read_npz
 from lamp_pddl.learn.actions import InventedAction
 from lamp_pddl.learn.objects import LearnerObject
 from lamp_pddl.learn.regions import Region
@@ -158,11 +158,7 @@ def load_model(directory: str | Path) -> LearnedModel:
         raise InputError("schema", f"unsupported model schema {d.get('schema')!r}",
                          f"this lamp_pddl reads {MODEL_SCHEMA}; re-run `lamp-pddl learn`", str(path))
     npz = directory / "regions.npz"
-    try:
-        with np.load(npz, allow_pickle=False) as z:
-            arrays = {k: z[k] for k in z.files}
-    except (OSError, ValueError) as exc:
-        raise InputError("", f"cannot read region arrays ({exc})", "re-run `lamp-pddl learn`", str(npz)) from None
+    arrays = read_npz(npz, "re-run `lamp-pddl learn` to write the region arrays again")
     try:
         regions: dict[tuple[str, str], list[Region]] = {}
         for rel in d["relations"]:

@@ -160,6 +160,15 @@ def test_a_corrupt_model_directory_is_a_clear_error(tmp_path):
         load_model(tmp_path / "m")
 
 
+def test_a_model_whose_region_arrays_are_not_an_npz_is_a_clear_error(packing_model, tmp_path):
+    import shutil
+
+    shutil.copytree(packing_model, tmp_path / "m")
+    (tmp_path / "m" / "regions.npz").write_text("not arrays")
+    with pytest.raises(InputError, match="regions.npz: not an .npz archive .* re-run `lamp-pddl learn`"):
+        load_model(tmp_path / "m")
+
+
 def test_plot_regions_writes_one_png_per_relation(packing_model, tmp_path):
     assert main(["plot-regions", str(packing_model), "-o", str(tmp_path / "plots"), "--samples", "50",
                  "--quiet"]) == 0
