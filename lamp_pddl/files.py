@@ -63,16 +63,16 @@ NPZ_SIGNATURE = b"PK\x03\x04"
 """The zip local-file header every ``.npz`` starts with (numpy reads anything else as a pickle)."""
 
 
-def read_npz(path: str | Path, fix: str) -> dict[str, np.ndarray]:
+def read_npz(path: str | Path, fix: str, missing_fix: str = "check the path") -> dict[str, np.ndarray]:
     """Every array of a ``.npz`` file, loaded without pickles; defects raise InputError naming the file.
 
     numpy takes a file that is neither a zip nor a ``.npy`` for a pickle and refuses it with a
     message about pickled data, which misleads about a truncated or foreign file; the signature is
     checked first so the error says what the file is not. ``fix`` tells the user how to get a good
-    file back (which command writes it)."""
+    file back (which command writes it); ``missing_fix``, what to do when there is none."""
     path = Path(path)
     if not path.is_file():
-        raise InputError("", "file not found", "check the path", str(path))
+        raise InputError("", "file not found", missing_fix, str(path))
     with open(path, "rb") as fh:
         head = fh.read(len(NPZ_SIGNATURE))
     if head != NPZ_SIGNATURE:

@@ -158,7 +158,8 @@ def load_model(directory: str | Path) -> LearnedModel:
         raise InputError("schema", f"unsupported model schema {d.get('schema')!r}",
                          f"this lamp_pddl reads {MODEL_SCHEMA}; re-run `lamp-pddl learn`", str(path))
     npz = directory / "regions.npz"
-    arrays = read_npz(npz, "re-run `lamp-pddl learn` to write the region arrays again")
+    relearn = "re-run `lamp-pddl learn` to write the region arrays again"
+    arrays = read_npz(npz, relearn, relearn)
     try:
         regions: dict[tuple[str, str], list[Region]] = {}
         for rel in d["relations"]:

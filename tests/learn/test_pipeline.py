@@ -167,6 +167,9 @@ def test_a_model_whose_region_arrays_are_not_an_npz_is_a_clear_error(packing_mod
     (tmp_path / "m" / "regions.npz").write_text("not arrays")
     with pytest.raises(InputError, match="regions.npz: not an .npz archive .* re-run `lamp-pddl learn`"):
         load_model(tmp_path / "m")
+    (tmp_path / "m" / "regions.npz").unlink()
+    with pytest.raises(InputError, match="regions.npz: file not found .fix: re-run `lamp-pddl learn`"):
+        load_model(tmp_path / "m")
 
 
 def test_plot_regions_writes_one_png_per_relation(packing_model, tmp_path):
