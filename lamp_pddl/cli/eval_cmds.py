@@ -24,7 +24,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     tasks = None if args.tasks == "all" else tuple(t for t in args.tasks.split(",") if t)
     cfg = EvalConfig(args.domain, demos=_counts(args.demos, "--demos"), seeds=args.seeds, tasks=tasks,
                      pool=args.pool, pool_size=args.pool_size, pool_seed=args.pool_seed, timeout=args.timeout,
-                     k=args.k, topk=args.topk, engine=args.planner, backend=args.backend,
+                     k=args.k, topk=args.topk, engine=args.planner, backend=args.backend, reach_first=args.reach_first,
                      expert=not args.no_expert, learned=not args.no_learned, jobs=args.jobs)
     rows = evaluate(cfg, args.output, quiet=args.quiet)
     rates = success_rates(rows)
@@ -64,6 +64,8 @@ def add_commands(sub) -> None:
     p.add_argument("--pool-seed", type=int, default=0)
     p.add_argument("--timeout", type=float, default=120.0, help="seconds per solve (default 120)")
     p.add_argument("--k", type=int, default=20, help="plans to try per solve")
+    p.add_argument("--reach-first", type=float, default=0.0, metavar="SHARE",
+                   help="as `lamp-pddl solve --reach-first` (default 0: off)")
     p.add_argument("--topk", default="oneshot")
     p.add_argument("--planner", default="fast-downward")
     p.add_argument("--backend", default="pinocchio")

@@ -14,12 +14,17 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.task import Task
 
+    if not 0.0 <= args.reach_first < 1.0:
+        from lamp_pddl.errors import InputError
+
+        raise InputError("--reach-first", f"must be a share of the timeout in [0, 1), got {args.reach_first}",
+                         "e.g. --reach-first 0.5 (0: off)")
     model = load_any_model(args.model)
     task = Task.load(args.task)
     progress = SolveProgress()
     with progress_bar(progress, args.timeout, not args.quiet and sys.stderr.isatty()):
         r = solve_task(model, task, args.output, args.topk, args.planner, args.k, args.timeout, args.seed,
-                       args.backend, progress, fd_search=args.fd_search)
+                       args.backend, progress, fd_search=args.fd_search, reach_first=args.reach_first)
     data = r.to_json()
     if args.json:
         print(json.dumps(data, indent=2))
@@ -87,6 +92,10 @@ def add_commands(sub) -> None:
                    help="Fast Downward's search for --topk oneshot (default lama-first-typed: LAMA's first "
                         "iteration with type-based exploration)")
     p.add_argument("--k", type=int, default=20, help="plans to try")
+    p.add_argument("--reach-first", type=float, default=0.0, metavar="SHARE",
+                   help="first try for this share of the timeout without the robot's placement relations (where the "
+                        "base and hand stand), which refinement's whole-body reach finds; then the whole model "
+                        "(default 0: off; see lamp_pddl/solve/reachfirst.py)")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds for the whole solve")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--backend", default="pinocchio")

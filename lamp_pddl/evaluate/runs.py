@@ -41,8 +41,10 @@ from lamp_pddl.files import read_mapping, write_atomic
 
 CONFIG_SCHEMA = "lamp_pddl.eval_config/1"
 MODEL_SCHEMA = "lamp_pddl.eval_model/1"
-FIXED = ("domain", "pool", "pool_size", "pool_seed", "timeout", "k", "topk", "engine", "backend")
+FIXED = ("domain", "pool", "pool_size", "pool_seed", "timeout", "k", "topk", "engine", "backend", "reach_first")
 """Config fields that change results: a resume must keep them (demos, seeds, tasks may grow)."""
+FIXED_DEFAULTS = {"reach_first": 0.0}
+"""What a ``config.json`` written before a field existed meant by it."""
 
 
 def count_objects(task) -> int:
@@ -69,6 +71,9 @@ class EvalConfig:
     topk: str = "oneshot"
     engine: str = "fast-downward"
     backend: str = "pinocchio"
+    reach_first: float = 0.0
+    """Share of each solve's time for a first try without the robot's placement relations
+    (:mod:`lamp_pddl.solve.reachfirst`); 0: off."""
     expert: bool = True
     learned: bool = True
     """False: only the expert baseline rows (a changed hand-written model is measured without
@@ -95,6 +100,9 @@ class EvalConfig:
             raise InputError("--jobs", f"must be a positive count or -1 (all cores), got {self.jobs}", "e.g. --jobs 2")
         if self.timeout <= 0:
             raise InputError("--timeout", f"must be positive, got {self.timeout}", "e.g. --timeout 120")
+        if not 0.0 <= self.reach_first < 1.0:
+            raise InputError("--reach-first", f"must be a share of the timeout in [0, 1), got {self.reach_first}",
+                             "e.g. --reach-first 0.5 (0: off)")
         known = get_domain(self.domain).test_tasks()
         unknown = [t for t in self.tasks or () if t not in known]
         if unknown:
@@ -125,7 +133,7 @@ def _check_config(cfg: EvalConfig, out: Path) -> None:
         if old.get("schema") != CONFIG_SCHEMA:
             raise InputError("schema", f"is {old.get('schema')!r}, expected {CONFIG_SCHEMA!r}",
                              "evaluate into a new results directory", str(path))
-        changed = [k for k in FIXED if old.get(k) != fixed[k]]
+        changed = [k for k in FIXED if old.get(k, FIXED_DEFAULTS.get(k)) != fixed[k]]
         if changed:
             k = changed[0]
             raise InputError(k, f"this directory was evaluated with {k} {old.get(k)!r}, not {fixed[k]!r}",
@@ -227,7 +235,7 @@ def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, t
     where = Path(out) / "solves" / model_label(model, n, seed) / task_name
     m = load_expert(expert_dir(cfg.domain)) if model == "expert" else load_model(Path(out) / "models" / f"n{n}_s{seed}")
     r = solve_task(m, task, where, topk=cfg.topk, engine=cfg.engine, k=cfg.k, timeout=cfg.timeout, seed=seed,
-                   backend=cfg.backend)  # a goal the model cannot say is an "unsolvable" result
+                   backend=cfg.backend, reach_first=cfg.reach_first)  # a goal the model cannot say: "unsolvable"
     row.update(status=r.status, plan_length=len(r.plan), plans_tried=r.plans_tried, samples=r.samples,
                times={k: round(v, 3) for k, v in r.times.items()}, detail=r.detail)
     if r.status == "solved":

@@ -30,13 +30,29 @@ def make_planner(topk: str = "oneshot", engine: str = "fast-downward", fd_search
 
 def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str = "fast-downward", k: int = 20,
                timeout: float = 120.0, seed: int = 0, backend: str = "pinocchio",
-               progress: SolveProgress | None = None, fd_search: str = "lama-first-typed") -> SolveResult:
+               progress: SolveProgress | None = None, fd_search: str = "lama-first-typed",
+               reach_first: float = 0.0) -> SolveResult:
+    """Solve ``task`` and write the outputs; ``reach_first`` > 0: first try, for that share of
+    ``timeout``, with the robot's placement relations left to refinement
+    (:mod:`lamp_pddl.solve.reachfirst`)."""
     from lamp_pddl.pddl.up_bridge import write_problem_pddl
+    from lamp_pddl.solve.reachfirst import solve_reach_first
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    result = Solver(model, make_planner(topk, engine, fd_search), backend, SolveConfig(k=k, timeout=timeout, seed=seed),
-                    progress).solve(task)
+
+    def solve(m, limit: float) -> SolveResult:
+        return Solver(m, make_planner(topk, engine, fd_search), backend, SolveConfig(k=k, timeout=limit, seed=seed),
+                      progress).solve(task)
+
+    if reach_first > 0:
+        from lamp_pddl.registry import BACKENDS
+
+        probe = BACKENDS.get(backend)()
+        probe.load(task.scene)
+        result = solve_reach_first(solve, model, task, set(probe.grippers), timeout, reach_first)
+    else:
+        result = solve(model, timeout)
     if result.problem is not None:  # None: the goal could not be said in the model's relations
         write_problem_pddl(result.domain, result.problem, out / "problem.pddl")
     write_atomic(out / "plan.txt", "".join(op.pddl() + "\n" for op in result.plan))
@@ -45,7 +61,7 @@ def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str 
     planner = {"topk": topk, "engine": engine, "k": k}
     if topk in ("oneshot", "agenda") and engine == "fast-downward":
         planner["fd_search"] = fd_search
-    data = dict(result.to_json(), task=task.name, planner=planner, seed=seed,
+    data = dict(result.to_json(), task=task.name, planner=planner, seed=seed, reach_first=reach_first,
                 code=code_digest())
     write_atomic(out / "result.json", json.dumps(data, indent=2, sort_keys=True) + "\n")
     return result

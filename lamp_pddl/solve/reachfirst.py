@@ -1,0 +1,89 @@
+"""An optional first attempt that leaves where the robot stands to refinement (``--reach-first``).
+
+A learned mobile-manipulation model says where the base stands relative to cans and tables, and
+where the hand is relative to the tables, because the demonstrator drove and reached before each
+grasp. Planned literally, a Cafe can takes 13-25 steps (drive to the can, drive to its table,
+unfold the arm, hand to the table, approach, grasp, lift, tuck, drive, ...). The refiner does
+not need those steps: an arm move whose target the arm cannot reach drives the base to where
+whole-body IK puts it (:mod:`lamp_pddl.solve.reach`). Without the robot's placement relations
+(the base to any body that is not a robot part, a gripper to the scenery; see
+:func:`placement_predicates`) the same model plans five steps per can -- approach, grasp, place,
+release, retreat -- and on the seed-0 200-demo Cafe model 8, 16, 20 and 24 cans were solved in
+16-62 s, as fast as the hand-written model (``docs/results/structures.md``, "Cafe: an 80-demo
+model whose plans never drive").
+
+This is a predicate-abstraction relaxation (paper App. F) tried *first*, because it is cheap to
+find out: the relaxed model plans and refines for a share of the time, and when that does not
+solve the task the solve starts again with the whole model for the rest. It is off by default:
+in Dinner the same relaxation loses every plan (the demos carry bowls in a pose the relations to
+the tables keep), so it would cost Dinner its share of the time.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+from lamp_pddl.learn.objects import _is_marker
+from lamp_pddl.learn.relations import free_name, relation_name
+
+
+def placement_predicates(model, scene, grippers: set[str]) -> set[str]:
+    """The model's relations of a robot part to where it stands: the base (any robot part but a
+    gripper; ``grippers``: the robot's gripper frames, which are their learner types) to every
+    body that is not a robot part, and a gripper to the scenery (fixed bodies and markers).
+    Relations of a gripper to movable bodies (approach and grasp poses) and between robot parts
+    (arm poses) stay."""
+    bodies = {f.spec.type for f in scene.fixed} | {m.type for m in scene.movable}
+    static = {f.spec.type for f in scene.fixed} | {m.type for m in scene.movable if _is_marker(m.shape)}
+    robot = {t for t in model.types if t not in bodies}
+    out: set[str] = set()
+    for (t1, t2), regions in sorted(model.regions.items()):
+        if t1 in robot and t2 not in robot and (t1 not in grippers or t2 in static):
+            out |= {relation_name((t1, t2), k) for k in range(len(regions) + 1)}
+            if (t1, t2) in model.free_pairs:
+                out |= {free_name((t1, t2), k) for k in range(1, len(regions) + 1)}
+    return out
+
+
+def without_predicates(model, drop: set[str]):
+    """``model`` with every atom and reset of the predicates in ``drop`` removed from its actions;
+    an action left with no effect goes (a drive that only changed where the base stands)."""
+    actions = []
+    for a in model.actions:
+        pre = tuple(x for x in a.preconditions if x[0] not in drop)
+        add = tuple(x for x in a.add_effects if x[0] not in drop)
+        dele = tuple(x for x in a.delete_effects if x[0] not in drop)
+        resets = tuple(r for r in a.resets if r[0] not in drop)
+        if not (add or dele or resets):
+            continue
+        used = {v for _, args in pre + add + dele for v in args} | {r[2] for r in resets}
+        actions.append(replace(a, parameters=tuple(p for p in a.parameters if p[0] in used), preconditions=pre,
+                               add_effects=add, delete_effects=dele, resets=resets,
+                               changed=tuple(v for v in a.changed if v in used)))
+    return replace(model, actions=tuple(actions))
+
+
+def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, share: float):
+    """``solve(model, timeout)`` (a :class:`~lamp_pddl.solve.results.SolveResult`) first with the
+    placement relations relaxed for ``share`` of ``timeout``, then, unless that solved the task,
+    with the whole model for the rest. The result counts both attempts (times, plans, samples);
+    ``relaxed`` names the placement relations when the relaxed attempt solved it."""
+    drop = placement_predicates(model, task.scene, grippers)
+    if not drop:
+        return solve(model, timeout)
+    t0 = time.monotonic()
+    first = solve(without_predicates(model, drop), timeout * share)
+    if first.status == "solved":
+        first.relaxed = tuple(sorted(drop)) + tuple(first.relaxed)
+        return first
+    second = solve(model, max(1.0, timeout - (time.monotonic() - t0)))
+    for key in ("abstraction", "task_planning", "refinement"):
+        second.times[key] = second.times.get(key, 0.0) + first.times.get(key, 0.0)
+    second.times["total"] = time.monotonic() - t0
+    second.plans_tried += first.plans_tried
+    second.plans_skipped += first.plans_skipped
+    second.replans += first.replans
+    second.samples += first.samples
+    second.detail = "; ".join(x for x in (f"reach-first attempt: {first.status} after "
+                                          f"{first.times.get('total', 0.0):.1f} s", second.detail) if x)
+    return second
