@@ -78,6 +78,20 @@ def test_a_resume_with_another_timeout_is_refused(results, capsys):
     assert "config.json" in err and "timeout" in err and "new results directory" in err
 
 
+def test_a_config_written_before_reach_first_resumes_as_off_and_refuses_it_on(results, tmp_path, capsys):
+    out, args = results
+    copy = tmp_path / "old"
+    shutil.copytree(out, copy)
+    config = json.loads((copy / "config.json").read_text())
+    assert config.pop("reach_first") == 0.0
+    (copy / "config.json").write_text(json.dumps(config))
+    again = list(args)
+    again[again.index("-o") + 1] = str(copy)
+    assert main(again) == 0  # nothing missing, nothing solved
+    assert main(again + ["--reach-first", "0.5"]) == 2
+    assert "reach_first" in capsys.readouterr().err
+
+
 def test_sigterm_stops_an_evaluation_with_its_workers_and_keeps_its_rows(results, tmp_path, marked_processes):
     # `pkill` on an evaluation used to kill the main process only: its joblib workers and their
     # Fast Downward searches ran on, orphaned, writing into the results directory
