@@ -15,8 +15,9 @@ model whose plans never drive").
 This is a predicate-abstraction relaxation (paper App. F) tried *first*, because it is cheap to
 find out: the relaxed model plans and refines for a share of the time, and when that does not
 solve the task the solve starts again with the whole model for the rest. It is off by default:
-in Dinner the same relaxation loses every plan (the demos carry bowls in a pose the relations to
-the tables keep), so it would cost Dinner its share of the time.
+with half the time, learned Cafe at 200 demos solved 40 of 42 runs (24 without), but in Dinner the
+relaxed plans of tasks with 6 or more objects did not refine (why is not analysed), and two runs
+the whole model solves ran out of time: 38 of 42 against 40 (``docs/results/experiments/reach-first``).
 """
 from __future__ import annotations
 
