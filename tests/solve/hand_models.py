@@ -146,3 +146,16 @@ LOOKAHEAD_EXPERT = {
     tolerance: 0.15
 """,
 }
+
+
+def packing_one_can_refiner():
+    """``(Refiner, task, plan)``: the packing expert on its two-can task with the six-step plan
+    that puts can1 into the box (approach, grasp, lift, place, release, retreat)."""
+    from lamp_pddl.expert import load_any_model
+    from lamp_pddl.solve.refine import Refiner
+
+    b, view, task, _, _, step = packing_scene(load_any_model("expert:packing"), 2)
+    plan = [step("approach", "gripper1", "can1", "table1"), step("grasp", "gripper1", "can1", "table1"),
+            step("lift", "gripper1", "can1", "table1"), step("place", "gripper1", "can1", "table1", "box1"),
+            step("release", "gripper1", "can1", "box1"), step("retreat", "gripper1", "can1", "box1")]
+    return Refiner(b, view), task, plan

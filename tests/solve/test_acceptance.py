@@ -1,19 +1,13 @@
 """Step acceptance on the packing expert model: what later steps need, and whether the rest of a plan applies."""
 import pytest
 
-from lamp_pddl.expert import load_any_model
-from lamp_pddl.solve.refine import Refiner
 
-from hand_models import packing_scene  # noqa: E402
+from hand_models import packing_one_can_refiner  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def setup():
-    b, view, task, domain, problem, step = packing_scene(load_any_model("expert:packing"), 2)
-    plan = [step("approach", "gripper1", "can1", "table1"), step("grasp", "gripper1", "can1", "table1"),
-            step("lift", "gripper1", "can1", "table1"), step("place", "gripper1", "can1", "table1", "box1"),
-            step("release", "gripper1", "can1", "box1"), step("retreat", "gripper1", "can1", "box1")]
-    return Refiner(b, view), task, plan
+    return packing_one_can_refiner()
 
 
 def test_needed_later_excludes_what_an_intermediate_step_establishes(setup):

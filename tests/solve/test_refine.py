@@ -14,16 +14,13 @@ from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 
-from hand_models import CAFE_EXPERT, REACH_EXPERT, cafe_two_cans, load_hand_model, packing_scene  # noqa: E402
+from hand_models import (CAFE_EXPERT, REACH_EXPERT, cafe_two_cans, load_hand_model,  # noqa: E402
+                         packing_one_can_refiner, packing_scene)
 
 
 @pytest.fixture(scope="module")
 def setup():
-    b, view, task, domain, problem, step = packing_scene(load_any_model("expert:packing"), 2)
-    plan = [step("approach", "gripper1", "can1", "table1"), step("grasp", "gripper1", "can1", "table1"),
-            step("lift", "gripper1", "can1", "table1"), step("place", "gripper1", "can1", "table1", "box1"),
-            step("release", "gripper1", "can1", "box1"), step("retreat", "gripper1", "can1", "box1")]
-    return Refiner(b, view), task, plan
+    return packing_one_can_refiner()
 
 
 def test_a_grasp_from_afar_first_moves_the_gripper_to_a_learned_holding_pose(setup):
