@@ -95,7 +95,7 @@ def add_commands(sub) -> None:
     p.add_argument("--reach-first", type=float, default=0.0, metavar="SHARE",
                    help="first try for this share of the timeout without the robot's placement relations (where the "
                         "base and hand stand), which refinement's whole-body reach finds; then the whole model "
-                        "(default 0: off; see lamp_pddl/solve/reachfirst.py)")
+                        "(its first plan only; default 0: off; see lamp_pddl/solve/reachfirst.py)")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds for the whole solve")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--backend", default="pinocchio")

@@ -64,16 +64,28 @@ def without_predicates(model, drop: set[str]):
     return replace(model, actions=tuple(actions))
 
 
+RELAXED_ATTEMPT = {"k": 1, "max_plan_share": 0.25}
+"""How the relaxed model is solved (:class:`~lamp_pddl.solve.solver.SolveConfig` fields): its
+first plan only, given up when it goes a quarter of the time left without reaching a new step.
+The attempt's time is the whole model's loss when it fails. With a half share and the solve's
+own settings, 39 of the 40 learned Cafe solves of ``docs/results/experiments/reach-first`` were
+relaxed solves of their first plan, while every learned Dinner task with 6 or more objects spent
+its 60 s on relaxed plans that did not refine (a traced ``dinner_b3g3_l0``, seed 0: five plans
+in 60 s, four of them stuck at their fourth step, where a glass was to stand at a bowl's place)."""
+
+
 def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, share: float):
-    """``solve(model, timeout)`` (a :class:`~lamp_pddl.solve.results.SolveResult`) first with the
-    placement relations relaxed for ``share`` of ``timeout``, then, unless that solved the task,
-    with the whole model for the rest. The result counts both attempts (times, plans, samples);
-    ``relaxed`` names the placement relations when the relaxed attempt solved it."""
+    """``solve(model, timeout, **config)`` (a :class:`~lamp_pddl.solve.results.SolveResult`;
+    ``config``: :class:`~lamp_pddl.solve.solver.SolveConfig` fields to change) first with the
+    placement relations relaxed, for at most ``share`` of ``timeout`` and as
+    :data:`RELAXED_ATTEMPT` says, then, unless that solved the task, with the whole model for the
+    rest. The result counts both attempts (times, plans, samples); ``relaxed`` names the
+    placement relations when the relaxed attempt solved it."""
     drop = placement_predicates(model, task.scene, grippers)
     if not drop:
         return solve(model, timeout)
     t0 = time.monotonic()
-    first = solve(without_predicates(model, drop), timeout * share)
+    first = solve(without_predicates(model, drop), timeout * share, **RELAXED_ATTEMPT)
     if first.status == "solved":
         first.relaxed = tuple(sorted(drop)) + tuple(first.relaxed)
         return first

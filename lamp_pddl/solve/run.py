@@ -12,6 +12,7 @@ Output directory::
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 from lamp_pddl.files import write_atomic
@@ -41,9 +42,9 @@ def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
 
-    def solve(m, limit: float) -> SolveResult:
-        return Solver(m, make_planner(topk, engine, fd_search), backend, SolveConfig(k=k, timeout=limit, seed=seed),
-                      progress).solve(task)
+    def solve(m, limit: float, **overrides) -> SolveResult:
+        config = replace(SolveConfig(k=k, timeout=limit, seed=seed), **overrides)
+        return Solver(m, make_planner(topk, engine, fd_search), backend, config, progress).solve(task)
 
     if reach_first > 0:
         from lamp_pddl.registry import BACKENDS

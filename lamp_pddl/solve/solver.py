@@ -59,6 +59,9 @@ class SolveConfig:
     min_plan_share: float = 0.25
     """Least fraction of the remaining time a plan's refinement may go without reaching a new
     step before the next plan is tried (its stall limit; a plan that keeps advancing goes on)."""
+    max_plan_share: float = 1.0
+    """Most fraction of it: below 1, even the last plan to try gives up when it stalls that long
+    (the reach-first attempt: its time is the whole model's, :mod:`lamp_pddl.solve.reachfirst`)."""
     refine: RefineConfig = field(default_factory=RefineConfig)
 
 
@@ -162,7 +165,8 @@ class Solver(Replanning):
                     # it and each one still to come, but never less than min_plan_share of it:
                     # further plans mostly repeat the first one's prefix, and a plan cut off while
                     # it still advances wastes what it sampled
-                    share = (deadline - t) * max(1.0 / max(1, cfg.k - result.plans_tried + 1), cfg.min_plan_share)
+                    share = (deadline - t) * min(cfg.max_plan_share, max(1.0 / max(1, cfg.k - result.plans_tried + 1),
+                                                                        cfg.min_plan_share))
                     ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share, learned_resets)
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
                     if done is None and ctx.failed_at is not None and time.monotonic() <= deadline:
@@ -177,6 +181,8 @@ class Solver(Replanning):
                         return self._end(result, "timeout", dropped, t0, refiner)
                     if (result.n_repairs, result.learned_resets_dropped) != model_before:
                         break  # the rest of these plans may rely on what the repair took away
+                    if result.plans_tried >= cfg.k:
+                        break  # without asking the generator again (it would plan the same first plan)
             except PlannerTimeout as exc:
                 result.detail = str(exc)
                 return self._end(result, "timeout", dropped, t0, refiner)

@@ -40,15 +40,17 @@ def test_the_whole_model_gets_the_rest_of_the_time_and_both_attempts_count():
     model = load_any_model("expert:cafe")
     calls = []
 
-    def solve(m, limit):
-        calls.append((len(m.actions), limit))
+    def solve(m, limit, **config):
+        calls.append((len(m.actions), limit, config))
         status = "timeout" if len(calls) == 1 else "solved"
         return SolveResult(status, 2, plans_tried=1, samples=5, replans=1,
                            times={"abstraction": 0.1, "task_planning": 1.0, "refinement": 2.0, "total": 3.1})
 
     r = solve_reach_first(solve, model, task, grippers, 100.0, 0.4)
-    assert calls[0] == (len(without_predicates(model, placement_predicates(model, task.scene, grippers)).actions), 40.0)
-    assert calls[1][0] == len(model.actions) and 99.0 < calls[1][1] <= 100.0
+    relaxed = without_predicates(model, placement_predicates(model, task.scene, grippers))
+    # the relaxed model gets its first plan only, given up at a quarter of its time without progress
+    assert calls[0] == (len(relaxed.actions), 40.0, {"k": 1, "max_plan_share": 0.25})
+    assert calls[1][0] == len(model.actions) and 99.0 < calls[1][1] <= 100.0 and calls[1][2] == {}
     assert (r.status, r.plans_tried, r.samples, r.replans, r.relaxed) == ("solved", 2, 10, 2, ())
     assert r.times["task_planning"] == pytest.approx(2.0) and "reach-first attempt: timeout" in r.detail
 
@@ -56,7 +58,7 @@ def test_the_whole_model_gets_the_rest_of_the_time_and_both_attempts_count():
 def test_a_relaxed_solve_names_the_relations_it_left_out():
     task, grippers = _scene_and_grippers("cafe", "cafe2_s2_l0")
     model = load_any_model("expert:cafe")
-    r = solve_reach_first(lambda m, limit: SolveResult("solved", 2), model, task, grippers, 100.0, 0.4)
+    r = solve_reach_first(lambda m, limit, **config: SolveResult("solved", 2), model, task, grippers, 100.0, 0.4)
     assert set(r.relaxed) == placement_predicates(model, task.scene, grippers)
 
 

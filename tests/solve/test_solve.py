@@ -305,3 +305,33 @@ def test_a_replan_whose_first_step_no_sample_realises_is_planned_again_without_i
     # refined: the diverging plan, the plan with the dead first step, then the replan without it
     assert refiner.calls == [[fine.operator.name], [dead.operator.name, fine.operator.name], [fine.operator.name]]
     assert asked == [set(), {blocked_name(dead.operator.name)}]
+
+
+def test_a_solve_of_k_plans_does_not_ask_the_generator_again_after_its_kth(model_dir, monkeypatch):
+    # the reach-first attempt solves with k=1: after its one plan failed to refine, the solver
+    # ends instead of running the planner again for a plan list whose first is the one it tried
+    from lamp_pddl.solve.run import make_planner
+    from lamp_pddl.solve.solver import SolveConfig, Solver
+
+    class Counting:
+        name = "counting"
+
+        def __init__(self):
+            self.inner, self.asked = make_planner(), []
+
+        def plans(self, domain, problem, k, timeout):
+            self.asked.append(k)
+            yield from self.inner.plans(domain, problem, k, timeout)
+
+    monkeypatch.setattr(Solver, "_refine", lambda self, ctx, plan, start, *rest: None)  # no plan refines
+    asked, tried = {}, {}
+    for k in (1, 3):
+        planner = Counting()
+        r = Solver(load_model(model_dir), planner, config=SolveConfig(k=k, timeout=60)).solve(PACKING.test_task(2, 1))
+        assert r.status == "refinement_failed"
+        asked[k], tried[k] = planner.asked, r.plans_tried
+    # first-plan probes (k=1) until one found a plan, the same for both; the generator of k plans
+    # only when more than one is to be tried
+    probes = asked[1]
+    assert probes == [1] * len(probes) and asked[3] == probes + [3]
+    assert tried[1] == 1 and 1 < tried[3] <= 3
