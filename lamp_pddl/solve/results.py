@@ -41,6 +41,9 @@ class SolveResult:
     """Goal relations no learned action can add (and not true initially): left to the geometric check."""
     unrealizable: tuple[str, ...] = ()
     """Operators no robot motion can carry out, left out of planning (:mod:`lamp_pddl.solve.realizable`)."""
+    unplaceable: tuple[str, ...] = ()
+    """Operator and static bodies no sample of the learned regions satisfies together, left out
+    of planning (``"a22 goal_bowl1 dining_table"``; :mod:`lamp_pddl.solve.placeable`)."""
     repairs: dict[str, frozenset] = field(default_factory=dict)
     """Operator name -> the resets refinement showed it has (:mod:`lamp_pddl.solve.repair`)."""
     learned_resets_dropped: bool = False
@@ -58,6 +61,7 @@ class SolveResult:
                 "relaxed_predicates": list(self.relaxed),
                 "dropped_goals": list(self.dropped_goals),
                 "unrealizable_actions": list(self.unrealizable),
+                "unplaceable": list(self.unplaceable),
                 "repairs": sorted(describe(op, r) for op, rs in self.repairs.items() for r in rs),
                 "learned_resets_dropped": self.learned_resets_dropped,
                 "times": {k: round(v, 3) for k, v in self.times.items()}, "validation": self.validation,

@@ -27,9 +27,11 @@ from lamp_pddl.dataset import Trajectory
 from lamp_pddl.learn.objects import ROBOT
 from lamp_pddl.registry import BACKENDS
 from lamp_pddl.solve.abstraction import TaskView
+from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.goals import GoalTranscriptionError, goal_poses, transcribe
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.prefixes import FailedPrefixes
+from lamp_pddl.solve.placeable import Placeability
 from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
@@ -105,11 +107,15 @@ class Solver(Replanning):
         except GoalTranscriptionError as exc:  # the model cannot say the goal: no plan of it can reach it
             times["abstraction"] = times["total"] = time.monotonic() - t0
             return SolveResult("unsolvable", n_objects, times=times, detail=f"goal not expressible in the model: {exc}")
-        times["abstraction"] = time.monotonic() - t0
         result = SolveResult("unsolvable", n_objects, times=times, domain=domain, problem=problem,
                              dropped_goals=tuple(f"({p} {' '.join(args)})" for p, args in unreachable))
         robot_types = {o.type for o in view.objects if o.role == ROBOT}
         domain, result.unrealizable = drop_unrealizable(domain, robot_types, holding_relations(self.model))
+        placeability = Placeability(view, domain, problem, task.initial,
+                                    backend.forward_kinematics(np.array(task.initial.joints)), cfg.seed)
+        times["abstraction"] = time.monotonic() - t0
+        blocking: list = []  # the unplaceable steps, once a plan has one (placeable.py)
+        blocked_once = False
         refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
                                                           "seed": cfg.seed}), goal_poses=goal_poses(task))
         self.progress.result, self.progress.refiner = result, refiner
@@ -124,12 +130,15 @@ class Solver(Replanning):
             found_any = False
             model_before = (result.n_repairs, result.learned_resets_dropped)
             bound = _rebind(problem, planning_domain)
-            first = None
+            search = block_steps(planning_domain, bound, blocking)  # (domain, problem) the planner sees
+            first, unplaceable_plan = None, False
             self.progress.phase = "task planning"
             if steps < min(cfg.max_relaxations, len(order)):
                 # a relaxation step remains: a first plan within a share of the time, or relax
-                first, late = self._first_plan(planning_domain, bound,
-                                               max(1.0, (deadline - time.monotonic()) * cfg.plan_share), times)
+                first, late = self._first_plan(*search, max(1.0, (deadline - time.monotonic()) * cfg.plan_share),
+                                               times)
+                if first is not None and blocking:
+                    first = unblocked(first, planning_domain)
                 if first is not None:
                     result.detail = ""  # a slower level's "no plan within ..." is history now
                 else:
@@ -148,8 +157,9 @@ class Solver(Replanning):
             # those were refined with the whole sample budget already, and the time is better
             # spent on a plan that differs (a learned Keva pi's first three top-k plans were one
             # plan, refined three times)
-            reduced = (reduce_plan(plan, bound.init, bound.goal) for plan in _after(
-                first, lambda: self.planner.plans(planning_domain, bound, cfg.k, max(1.0, deadline - time.monotonic()))))
+            reduced = (reduce_plan(unblocked(plan, planning_domain) if blocking else plan, bound.init, bound.goal)
+                       for plan in _after(first, lambda: self.planner.plans(
+                           *search, cfg.k, max(1.0, deadline - time.monotonic()))))
             try:
                 for plan in timed_plans(reduced, times):
                     if _seen(tried, plan):
@@ -158,6 +168,11 @@ class Solver(Replanning):
                     if failed.exhausted(steps_pddl):  # its start failed twice already (prefixes.py)
                         result.plans_skipped += 1
                         continue
+                    if not blocked_once and not all(placeability.placeable(s) for s in plan):
+                        blocked_once = True
+                        blocking, result.unplaceable = placeability.unplaceable_steps()
+                        unplaceable_plan = True
+                        break
                     found_any = True
                     result.plans_tried += 1
                     t, planning_before = time.monotonic(), times["task_planning"]
@@ -167,7 +182,8 @@ class Solver(Replanning):
                     # it still advances wastes what it sampled
                     share = (deadline - t) * min(cfg.max_plan_share, max(1.0 / max(1, cfg.k - result.plans_tried + 1),
                                                                         cfg.min_plan_share))
-                    ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share, learned_resets)
+                    ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share, learned_resets,
+                                   blocked=list(blocking))
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
                     if done is None and ctx.failed_at is not None and time.monotonic() <= deadline:
                         failed.record(steps_pddl, ctx.failed_at)
@@ -186,6 +202,8 @@ class Solver(Replanning):
             except PlannerTimeout as exc:
                 result.detail = str(exc)
                 return self._end(result, "timeout", dropped, t0, refiner)
+            if unplaceable_plan:
+                continue  # plan again without the unplaceable steps
             if found_any and (result.n_repairs, result.learned_resets_dropped) != model_before:
                 continue  # plan again with the repaired (or simplified) actions, at the same relaxation
             if found_any:
