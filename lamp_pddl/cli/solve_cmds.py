@@ -14,7 +14,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.task import Task
 
-    if not 0.0 <= args.reach_first < 1.0:
+    if args.reach_first is not None and not 0.0 <= args.reach_first < 1.0:
         from lamp_pddl.errors import InputError
 
         raise InputError("--reach-first", f"must be a share of the timeout in [0, 1), got {args.reach_first}",
@@ -92,10 +92,11 @@ def add_commands(sub) -> None:
                    help="Fast Downward's search for --topk oneshot (default lama-first-typed: LAMA's first "
                         "iteration with type-based exploration)")
     p.add_argument("--k", type=int, default=20, help="plans to try")
-    p.add_argument("--reach-first", type=float, default=0.0, metavar="SHARE",
+    p.add_argument("--reach-first", type=float, default=None, metavar="SHARE",
                    help="first try for this share of the timeout without the robot's placement relations (where the "
-                        "base and hand stand), which refinement's whole-body reach finds; then the whole model "
-                        "(its first plan only; default 0: off; see lamp_pddl/solve/reachfirst.py)")
+                        "base and hand stand), which refinement's whole-body reach finds, its first plan only; then "
+                        "the whole model (default 0.5 for a learned model, 0 (off) for a hand-written expert model; "
+                        "see lamp_pddl/solve/reachfirst.py)")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds for the whole solve")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--backend", default="pinocchio")

@@ -71,9 +71,10 @@ class EvalConfig:
     topk: str = "oneshot"
     engine: str = "fast-downward"
     backend: str = "pinocchio"
-    reach_first: float = 0.0
+    reach_first: float | None = None
     """Share of each solve's time for a first try without the robot's placement relations
-    (:mod:`lamp_pddl.solve.reachfirst`); 0: off."""
+    (:mod:`lamp_pddl.solve.reachfirst`); 0: off; None: each model's default (0.5 learned, 0
+    expert: :func:`~lamp_pddl.solve.reachfirst.default_share`)."""
     expert: bool = True
     learned: bool = True
     """False: only the expert baseline rows (a changed hand-written model is measured without
@@ -100,7 +101,7 @@ class EvalConfig:
             raise InputError("--jobs", f"must be a positive count or -1 (all cores), got {self.jobs}", "e.g. --jobs 2")
         if self.timeout <= 0:
             raise InputError("--timeout", f"must be positive, got {self.timeout}", "e.g. --timeout 120")
-        if not 0.0 <= self.reach_first < 1.0:
+        if self.reach_first is not None and not 0.0 <= self.reach_first < 1.0:
             raise InputError("--reach-first", f"must be a share of the timeout in [0, 1), got {self.reach_first}",
                              "e.g. --reach-first 0.5 (0: off)")
         known = get_domain(self.domain).test_tasks()
@@ -136,8 +137,10 @@ def _check_config(cfg: EvalConfig, out: Path) -> None:
         changed = [k for k in FIXED if old.get(k, FIXED_DEFAULTS.get(k)) != fixed[k]]
         if changed:
             k = changed[0]
-            raise InputError(k, f"this directory was evaluated with {k} {old.get(k)!r}, not {fixed[k]!r}",
-                             "use the same setting to resume, or a new results directory", str(path))
+            was = old.get(k, FIXED_DEFAULTS.get(k))
+            raise InputError(k, f"this directory was evaluated with {k} {was!r}, not {fixed[k]!r}",
+                             f"use the same setting to resume (--{k.replace('_', '-')} {was}), or a new "
+                             "results directory", str(path))
     else:
         write_atomic(path, json.dumps({"schema": CONFIG_SCHEMA, **fixed}, indent=2, sort_keys=True) + "\n")
 
@@ -217,6 +220,7 @@ def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, t
     from lamp_pddl.learn.model import load_model
     from lamp_pddl.provenance import code_digest
     from lamp_pddl.registry import BACKENDS
+    from lamp_pddl.solve.reachfirst import default_share
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.validate import ValidationConfig, validate_trajectory
 
@@ -234,9 +238,11 @@ def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, t
             return row
     where = Path(out) / "solves" / model_label(model, n, seed) / task_name
     m = load_expert(expert_dir(cfg.domain)) if model == "expert" else load_model(Path(out) / "models" / f"n{n}_s{seed}")
+    share = default_share(m) if cfg.reach_first is None else cfg.reach_first
     r = solve_task(m, task, where, topk=cfg.topk, engine=cfg.engine, k=cfg.k, timeout=cfg.timeout, seed=seed,
-                   backend=cfg.backend, reach_first=cfg.reach_first)  # a goal the model cannot say: "unsolvable"
+                   backend=cfg.backend, reach_first=share)  # a goal the model cannot say: "unsolvable"
     row.update(status=r.status, plan_length=len(r.plan), plans_tried=r.plans_tried, samples=r.samples,
+               reach_first=share,
                times={k: round(v, 3) for k, v in r.times.items()}, detail=r.detail)
     if r.status == "solved":
         t0 = time.perf_counter()

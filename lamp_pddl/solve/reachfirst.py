@@ -64,6 +64,16 @@ def without_predicates(model, drop: set[str]):
     return replace(model, actions=tuple(actions))
 
 
+LEARNED_SHARE = 0.5
+"""The default share for a learned model (see :func:`default_share`)."""
+
+
+def default_share(model) -> float:
+    """:data:`LEARNED_SHARE` for a learned model, 0 (off) for a hand-written expert model, whose
+    placement relations are written to be planned with (and are the baseline as written)."""
+    return 0.0 if "expert" in model.config else LEARNED_SHARE
+
+
 RELAXED_ATTEMPT = {"k": 1, "max_plan_share": 0.25}
 """How the relaxed model is solved (:class:`~lamp_pddl.solve.solver.SolveConfig` fields): its
 first plan only, given up when it goes a quarter of the time left without reaching a new step.

@@ -32,12 +32,13 @@ def make_planner(topk: str = "oneshot", engine: str = "fast-downward", fd_search
 def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str = "fast-downward", k: int = 20,
                timeout: float = 120.0, seed: int = 0, backend: str = "pinocchio",
                progress: SolveProgress | None = None, fd_search: str = "lama-first-typed",
-               reach_first: float = 0.0) -> SolveResult:
+               reach_first: float | None = None) -> SolveResult:
     """Solve ``task`` and write the outputs; ``reach_first`` > 0: first try, for that share of
     ``timeout``, with the robot's placement relations left to refinement
-    (:mod:`lamp_pddl.solve.reachfirst`)."""
+    (:mod:`lamp_pddl.solve.reachfirst`); None: the model's default
+    (:func:`~lamp_pddl.solve.reachfirst.default_share`)."""
     from lamp_pddl.pddl.up_bridge import write_problem_pddl
-    from lamp_pddl.solve.reachfirst import solve_reach_first
+    from lamp_pddl.solve.reachfirst import default_share, solve_reach_first
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -46,6 +47,8 @@ def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str 
         config = replace(SolveConfig(k=k, timeout=limit, seed=seed), **overrides)
         return Solver(m, make_planner(topk, engine, fd_search), backend, config, progress).solve(task)
 
+    if reach_first is None:
+        reach_first = default_share(model)
     if reach_first > 0:
         from lamp_pddl.registry import BACKENDS
 

@@ -46,6 +46,8 @@ def test_every_solve_is_recorded_validated_and_summarised(results):
     # every row names the code that solved it (and a learned row the code that learned its model)
     assert {r["code"] for r in rows} == {code_digest()} == {record["code"]}
     assert {r["learned_with"] for r in learned} == {code_digest()}
+    # the share each solve gave reach-first (the default: 0.5 learned, 0 for the hand-written model)
+    assert [r["reach_first"] for r in rows] == [0.0, 0.0, 0.5, 0.5]
     assert (out / "models" / "n20_s0" / "domain.pddl").is_file()
     summary = (out / "summary.md").read_text()
     assert "| learned | 20 (" in summary and "| pack2_layout0 | 2 | 1/1 | 1/1 |" in summary
@@ -78,18 +80,19 @@ def test_a_resume_with_another_timeout_is_refused(results, capsys):
     assert "config.json" in err and "timeout" in err and "new results directory" in err
 
 
-def test_a_config_written_before_reach_first_resumes_as_off_and_refuses_it_on(results, tmp_path, capsys):
+def test_a_config_written_before_reach_first_resumes_only_with_it_off(results, tmp_path, capsys):
     out, args = results
     copy = tmp_path / "old"
     shutil.copytree(out, copy)
     config = json.loads((copy / "config.json").read_text())
-    assert config.pop("reach_first") == 0.0
+    assert config.pop("reach_first") is None  # the default: each model's own (0.5 learned, 0 expert)
     (copy / "config.json").write_text(json.dumps(config))
     again = list(args)
     again[again.index("-o") + 1] = str(copy)
-    assert main(again) == 0  # nothing missing, nothing solved
-    assert main(again + ["--reach-first", "0.5"]) == 2
-    assert "reach_first" in capsys.readouterr().err
+    assert main(again) == 2  # such a directory was evaluated with it off: the default now differs
+    err = capsys.readouterr().err
+    assert "evaluated with reach_first 0.0, not None" in err and "--reach-first 0.0" in err
+    assert main(again + ["--reach-first", "0"]) == 0  # nothing missing, nothing solved
 
 
 def test_sigterm_stops_an_evaluation_with_its_workers_and_keeps_its_rows(results, tmp_path, marked_processes):

@@ -4,7 +4,7 @@ import pytest
 from lamp_pddl.domains import get_domain
 from lamp_pddl.expert import load_any_model
 from lamp_pddl.registry import create_backend
-from lamp_pddl.solve.reachfirst import placement_predicates, solve_reach_first, without_predicates
+from lamp_pddl.solve.reachfirst import default_share, placement_predicates, solve_reach_first, without_predicates
 from lamp_pddl.solve.results import SolveResult
 
 
@@ -82,3 +82,11 @@ def test_reach_first_solves_a_cafe_task_with_real_motion_and_the_trajectory_vali
     assert main(["solve", "expert:cafe", str(tmp_path / "task.yaml"), "-o", str(tmp_path / "bad"),
                  "--reach-first", "1"]) == 2
     assert "--reach-first: must be a share of the timeout in [0, 1)" in capsys.readouterr().err
+
+
+def test_it_is_on_for_a_learned_model_and_off_for_a_hand_written_one():
+    from dataclasses import replace
+
+    expert = load_any_model("expert:cafe")
+    assert default_share(expert) == 0.0
+    assert default_share(replace(expert, config={"seed": 0})) == 0.5  # a learner's config names no expert
