@@ -1,4 +1,4 @@
-"""An optional first attempt that leaves where the robot stands to refinement (``--reach-first``).
+"""A first attempt that leaves where the robot stands to refinement (``--reach-first``).
 
 A learned mobile-manipulation model says where the base stands relative to cans and tables, and
 where the hand is relative to the tables, because the demonstrator drove and reached before each
@@ -13,11 +13,16 @@ release, retreat -- and on the seed-0 200-demo Cafe model 8, 16, 20 and 24 cans 
 model whose plans never drive").
 
 This is a predicate-abstraction relaxation (paper App. F) tried *first*, because it is cheap to
-find out: the relaxed model plans and refines for a share of the time, and when that does not
-solve the task the solve starts again with the whole model for the rest. It is off by default:
-with half the time, learned Cafe at 200 demos solved 40 of 42 runs (24 without), but in Dinner the
-relaxed plans of tasks with 6 or more objects did not refine (why is not analysed), and two runs
-the whole model solves ran out of time: 38 of 42 against 40 (``docs/results/experiments/reach-first``).
+find out: the relaxed model plans and refines its first plan for a share of the time
+(:data:`RELAXED_ATTEMPT`), and when that does not solve the task the solve starts again with
+the whole model for the rest. It is the default for learned models (:func:`default_share`);
+hand-written expert models are planned as written. Measured on the 200-demo models
+(``docs/results/experiments/reach-first``): with half the time and 20 relaxed plans, learned Cafe
+solved 40 of 42 runs (24 without) and Dinner 38 (40 without), because the relaxed Dinner plans
+of 6 or more objects did not refine and cost those tasks half their time. Those plans had put
+glasses at bowls' markers, which :mod:`lamp_pddl.solve.placeable` rules out; with it and the
+one-plan attempt, Cafe solved 39 of 42 (median 17.7 s, the expert's 17.0 s) and Dinner 42 of 42
+(median 9.4 s, the expert's 7.6 s).
 """
 from __future__ import annotations
 

@@ -29,9 +29,9 @@ from lamp_pddl.registry import BACKENDS
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.blocked import block_steps, unblocked
 from lamp_pddl.solve.goals import GoalTranscriptionError, goal_poses, transcribe
+from lamp_pddl.solve.placeable import Placeability
 from lamp_pddl.solve.planners import PlannerTimeout
 from lamp_pddl.solve.prefixes import FailedPrefixes
-from lamp_pddl.solve.placeable import Placeability
 from lamp_pddl.solve.progress import SolveProgress
 from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
