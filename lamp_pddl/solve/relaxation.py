@@ -9,6 +9,13 @@ one at a time, least supported by the demonstrations first (a relation seen in f
 least trustworthy constraint). Every precondition atom of a dropped predicate is removed;
 refinement rejects what the relaxed model allows and the world does not (a fifth can has no
 room in a four-can box).
+
+That order is blind to *why* there is no plan. When the goal is out of reach even with every
+delete effect ignored (:class:`Reachability`), a cheap fixpoint names the predicates that block
+it, and :func:`unblocking_step` drops those first, least supported first: a model learned from 22
+Dinner demos says "glass on the side table" only where its few glasses stood, so a test glass
+elsewhere is on no table and no pick applies; the support order spent its six steps on bowl and
+base relations while the blocking one came seventh.
 """
 from __future__ import annotations
 
@@ -32,3 +39,146 @@ def relaxation_order(model, domain) -> list[tuple[str, ...]]:
     free = tuple(p for p in used if p.startswith("free_"))
     rest = sorted((p for p in used if not p.startswith("free_")), key=lambda p: (support.get(p, 1.0), p))
     return ([free] if free else []) + [(p,) for p in rest]
+
+
+GROUND_LIMIT = 20_000
+"""Most ground operators :class:`Reachability` grounds; a larger problem is checked with every
+argument ignored (a coarser test, as cheap for 24 cans as for 2)."""
+
+
+class Reachability:
+    """Delete-free reachability of a problem's atoms, with the precondition atoms of chosen
+    predicates dropped: an over-approximation, so a goal atom it does not reach has no plan.
+
+    Ground when the problem has at most :data:`GROUND_LIMIT` ground operators (a 40-demo Dinner
+    model says one glass is on no table; ignoring arguments, the other glass on the side table
+    would hide that), else with arguments ignored. Operators the problem has no objects for never
+    apply; negative preconditions count as satisfiable; a reset adds its none-relation for every
+    object it could touch."""
+
+    def __init__(self, domain, problem):
+        objects = _objects_by_type(domain, problem)
+        self.ground = _ground(domain, objects) if _n_ground(domain, objects) <= GROUND_LIMIT else None
+        if self.ground is None:
+            self.ops = sorted({(tuple(sorted({a[0] for a in pre})), tuple(sorted({(a[0],) for a in add})))
+                               for pre, add in _ground(domain, objects, lifted=True)})
+            self.ops = [(tuple((p,) for p in pre), add) for pre, add in self.ops]
+            erase = lambda atoms: {(a.predicate.name,) for a in atoms}
+        else:
+            self.ops = self.ground
+            erase = lambda atoms: {(a.predicate.name, tuple(o.name for o in a.objects)) for a in atoms}
+        self.init, self.goal = frozenset(erase(problem.init)), frozenset(erase(problem.goal))
+        self.waiting: dict[tuple, list[int]] = {}
+        for i, (pre, _) in enumerate(self.ops):
+            for a in set(pre):
+                self.waiting.setdefault(a, []).append(i)
+
+    def reached(self, drop=frozenset()) -> set[tuple]:
+        """The reachable atoms (``(predicate, object names)``, or ``(predicate,)`` when arguments
+        are ignored)."""
+        missing = [len({a for a in pre if a[0] not in drop}) for pre, _ in self.ops]
+        reached: set[tuple] = set()
+        queue: list[tuple] = []
+
+        def add(atoms):
+            for a in atoms:
+                if a not in reached:
+                    reached.add(a)
+                    queue.append(a)
+
+        add(self.init)
+        for i, n in enumerate(missing):
+            if n == 0:
+                add(self.ops[i][1])
+        while queue:
+            atom = queue.pop()
+            if atom[0] in drop:  # not counted in ``missing``
+                continue
+            for i in self.waiting.get(atom, ()):
+                missing[i] -= 1
+                if missing[i] == 0:
+                    add(self.ops[i][1])
+        return reached
+
+    def blocking(self, reached: set[tuple]) -> set[str]:
+        """Predicates with a precondition atom outside ``reached``."""
+        return {a[0] for pre, _ in self.ops for a in pre if a not in reached}
+
+
+def _objects_by_type(domain, problem) -> dict[str, list[str]]:
+    """The names of the objects of each type (with its subtypes), the domain's constants too."""
+    parents = {t.name: t.parent for t in domain.types}
+    out: dict[str, list[str]] = {}
+    for o in sorted(set(problem.objects) | set(domain.constants)):
+        t = o.type.name
+        while t is not None:
+            out.setdefault(t, []).append(o.name)
+            t = parents.get(t)
+    return out
+
+
+def _n_ground(domain, objects) -> int:
+    total = 0
+    for op in domain.operators:
+        n = 1
+        for v in op.parameters:
+            n *= len(objects.get(v.type.name, ()))
+        total += n
+    return total
+
+
+def _ground(domain, objects, lifted: bool = False) -> list[tuple[tuple, tuple]]:
+    """``(precondition atoms, added atoms)`` per ground operator; ``lifted``: one per operator
+    the problem has objects for, its atoms unground."""
+    from itertools import product
+
+    out = []
+    for op in domain.operators:
+        choices = [objects.get(v.type.name, []) for v in op.parameters]
+        if any(not c for c in choices) or (op.distinct_parameters and len(op.parameters) > len(
+                {o for c in choices for o in c})):
+            continue
+        for combo in ([None] if lifted else product(*choices)):
+            if combo is not None and op.distinct_parameters and len(set(combo)) < len(combo):
+                continue
+            sub = {} if combo is None else {v.name: o for v, o in zip(op.parameters, combo)}
+            arg = lambda x: sub.get(x.name, x.name)
+            pre = tuple((a.predicate.name, tuple(arg(x) for x in a.args)) for a in op.preconditions)
+            add = [(a.predicate.name, tuple(arg(x) for x in a.args)) for a in op.add_effects]
+            for r in op.resets:
+                for o in objects.get(r.other_type.name, []):
+                    add.append((r.none.name, (arg(r.parameter), o) if r.position == 0 else (o, arg(r.parameter))))
+            out.append((pre, tuple(add)))
+    return out
+
+
+def unblocking_step(reach: Reachability, candidates, support: dict[str, float]) -> tuple[str, ...] | None:
+    """Precondition predicates among ``candidates`` to drop so that ``reach`` reaches every goal
+    atom, chosen greedily: one that unblocks the goal on its own, least supported first, else the
+    one that reaches the most new atoms. None when the goal is not blocked that way (only a search can tell), or no drop of candidates
+    unblocks it."""
+    goal = reach.goal
+    drop: list[str] = []
+    reached = reach.reached()
+    while not goal <= reached:
+        best = None
+        for p in sorted(set(candidates) & reach.blocking(reached) - set(drop)):
+            after = reach.reached(frozenset(drop + [p]))
+            key = (not goal <= after, 0 if goal <= after else -len(after), support.get(p, 1.0), p)
+            if len(after) > len(reached) and (best is None or key < best[0]):
+                best = (key, p, after)
+        if best is None:
+            return None
+        drop.append(best[1])
+        reached = best[2]
+    return tuple(drop) or None
+
+
+def next_step(pending: list, dropped) -> tuple[str, ...] | None:
+    """The next step of ``pending`` (a :func:`relaxation_order`, consumed) that drops a predicate
+    not yet in ``dropped``, without those already dropped; None when none is left."""
+    while pending:
+        step = tuple(p for p in pending.pop(0) if p not in dropped)
+        if step:
+            return step
+    return None

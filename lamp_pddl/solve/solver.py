@@ -37,7 +37,7 @@ from lamp_pddl.solve.realizable import drop_unrealizable, holding_relations
 from lamp_pddl.solve.refine import RefineConfig, Refiner
 from lamp_pddl.solve.replan import Replanning, _after, _Context, _seen, timed_plans
 from lamp_pddl.solve.reduce import reduce_plan
-from lamp_pddl.solve.relaxation import relax, relaxation_order
+from lamp_pddl.solve.relaxation import Reachability, next_step, relax, relaxation_order, unblocking_step
 from lamp_pddl.solve.repair import with_resets, without_learned_resets
 from lamp_pddl.solve.results import SolveResult
 from lamp_pddl.task import physical_objects
@@ -119,7 +119,8 @@ class Solver(Replanning):
         refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
                                                           "seed": cfg.seed}), goal_poses=goal_poses(task))
         self.progress.result, self.progress.refiner = result, refiner
-        order = relaxation_order(self.model, domain)
+        pending = relaxation_order(self.model, domain)  # consumed by next_step
+        support = self.model.relation_support()
         learned_resets = any(op.resets for op in domain.operators)
         steps = 0
         dropped: list[str] = []
@@ -133,7 +134,14 @@ class Solver(Replanning):
             search = block_steps(planning_domain, bound, blocking)  # (domain, problem) the planner sees
             first, unplaceable_plan = None, False
             self.progress.phase = "task planning"
-            if steps < min(cfg.max_relaxations, len(order)):
+            relaxable = sorted({p for step in pending for p in step} - set(dropped)) \
+                if steps < cfg.max_relaxations else []
+            unblock = unblocking_step(Reachability(planning_domain, bound), relaxable, support) if relaxable else None
+            if unblock is not None:  # no plan reaches the goal, arguments aside: no need to ask the planner
+                dropped += unblock
+                steps += 1
+                continue
+            if relaxable:
                 # a relaxation step remains: a first plan within a share of the time, or relax
                 first, late = self._first_plan(*search, max(1.0, (deadline - time.monotonic()) * cfg.plan_share),
                                                times)
@@ -148,7 +156,7 @@ class Solver(Replanning):
                     if late and learned_resets and not result.learned_resets_dropped:
                         result.learned_resets_dropped = True  # the cheaper simplification first
                         continue
-                    dropped += order[steps]
+                    dropped += next_step(pending, dropped)
                     steps += 1
                     continue
             tried: set[tuple[str, ...]] = set()
@@ -208,10 +216,10 @@ class Solver(Replanning):
                 continue  # plan again with the repaired (or simplified) actions, at the same relaxation
             if found_any:
                 return self._end(result, "refinement_failed", dropped, t0, refiner)
-            if steps >= min(cfg.max_relaxations, len(order)) or time.monotonic() > deadline:
+            if not relaxable or time.monotonic() > deadline:
                 return self._end(result, "unsolvable" if time.monotonic() <= deadline else "timeout", dropped, t0,
                                  refiner)
-            dropped += order[steps]
+            dropped += next_step(pending, dropped)
             steps += 1
 
     def _end(self, result: SolveResult, status: str, dropped, t0, refiner) -> SolveResult:

@@ -3,7 +3,7 @@ from types import SimpleNamespace
 
 from lamp_pddl.pddl.structs import Domain, LiftedOperator, Object, Predicate, Problem, Type, Variable
 from lamp_pddl.solve.planners import OneshotPlanner
-from lamp_pddl.solve.relaxation import relax, relaxation_order
+from lamp_pddl.solve.relaxation import Reachability, next_step, relax, relaxation_order, unblocking_step
 
 G, C = Type("gripper"), Type("can")
 NEAR = Predicate("gripper_can_1", (G, C))  # seen in few demos
@@ -32,3 +32,64 @@ def test_dropping_the_first_predicate_makes_the_problem_solvable():
     plans = list(OneshotPlanner().plans(relaxed, Problem("p", relaxed, PROBLEM.objects, PROBLEM.init, PROBLEM.goal),
                                         1, 30))
     assert [[s.pddl() for s in p] for p in plans] == [["(a1 gripper1 can1)"]]
+
+
+# two cans, only can1 "near" the gripper: argument-blind, the pick of can2 looks possible
+FAR = Predicate("gripper_can_3", (G,))  # seen in fewer demos still, needed by nothing the goal needs
+WAVE = Predicate("gripper_can_4", (G,))
+TWO = Domain("d", (G, C), (NEAR, HOLD, FREE, FAR, WAVE),
+             (LiftedOperator("a1", (g, c), {NEAR(g, c)}, {HOLD(g, c)}, set()),
+              LiftedOperator("a2", (g,), {FAR(g)}, {WAVE(g)}, set())))
+C2 = Object("can2", C)
+TWO_CANS = Problem("p", TWO, (G1, C1, C2), {NEAR(G1, C1)}, {HOLD(G1, C2)})
+SUPPORT = {"gripper_can_1": 0.5, "gripper_can_3": 0.1}
+
+
+def test_reachability_is_ground_and_sees_the_can_no_pick_reaches():
+    reach = Reachability(TWO, TWO_CANS)
+    assert reach.ground is not None
+    reached = reach.reached()
+    assert ("gripper_can_2", ("gripper1", "can1")) in reached and ("gripper_can_2", ("gripper1", "can2")) not in reached
+    assert reach.blocking(reached) == {"gripper_can_1", "gripper_can_3"}
+    assert ("gripper_can_2", ("gripper1", "can2")) in reach.reached(frozenset({"gripper_can_1"}))
+
+
+def test_the_blocking_predicate_goes_first_whatever_its_support():
+    # the support order would drop gripper_can_3 first, which opens nothing the goal needs
+    assert relaxation_order(SimpleNamespace(relation_support=lambda: SUPPORT), TWO)[0] == ("gripper_can_3",)
+    step = unblocking_step(Reachability(TWO, TWO_CANS), ["gripper_can_1", "gripper_can_3"], SUPPORT)
+    assert step == ("gripper_can_1",)
+    relaxed = relax(TWO, set(step))
+    plans = list(OneshotPlanner().plans(relaxed, Problem("p", relaxed, TWO_CANS.objects, TWO_CANS.init,
+                                                         TWO_CANS.goal), 1, 30))  # real Fast Downward
+    assert [[s.pddl() for s in p] for p in plans] == [["(a1 gripper1 can2)"]]
+    # a goal already in reach (only a search can tell more), and a blocking predicate not offered
+    reachable = Problem("p", TWO, TWO_CANS.objects, TWO_CANS.init, {HOLD(G1, C1)})
+    assert unblocking_step(Reachability(TWO, reachable), ["gripper_can_1", "gripper_can_3"], SUPPORT) is None
+    assert unblocking_step(Reachability(TWO, TWO_CANS), ["gripper_can_3"], SUPPORT) is None
+
+
+def test_when_no_single_drop_unblocks_the_one_that_reaches_most_goes_first():
+    # the goal needs HOLD and WAVE; WAVE needs FAR dropped, HOLD needs NEAR dropped
+    problem = Problem("p", TWO, TWO_CANS.objects, set(), {HOLD(G1, C2), WAVE(G1)})
+    assert unblocking_step(Reachability(TWO, problem), ["gripper_can_1", "gripper_can_3"], SUPPORT) == \
+        ("gripper_can_1", "gripper_can_3")  # NEAR opens two holds, FAR one wave
+
+
+def test_a_large_problem_is_checked_with_arguments_ignored(monkeypatch):
+    from lamp_pddl.solve import relaxation
+
+    monkeypatch.setattr(relaxation, "GROUND_LIMIT", 1)
+    reach = Reachability(TWO, TWO_CANS)
+    assert reach.ground is None
+    assert reach.reached() >= {("gripper_can_1",), ("gripper_can_2",)}  # can1's pick stands for can2's
+    assert unblocking_step(reach, ["gripper_can_1", "gripper_can_3"], SUPPORT) is None
+    # an operator the problem has no objects for never applies
+    no_cans = Problem("p", TWO, (G1,), {FAR(G1)}, {WAVE(G1)})
+    assert ("gripper_can_2",) not in Reachability(TWO, no_cans).reached(frozenset({"gripper_can_1"}))
+
+
+def test_next_step_skips_what_is_dropped_already():
+    pending = [("free_a", "free_b"), ("x",), ("y",)]
+    assert next_step(pending, ["x", "free_a"]) == ("free_b",)
+    assert next_step(pending, ["x"]) == ("y",) and next_step(pending, []) is None
