@@ -152,14 +152,15 @@ def _ground(domain, objects, lifted: bool = False) -> list[tuple[tuple, tuple]]:
     return out
 
 
-def unblocking_step(reach: Reachability, candidates, support: dict[str, float]) -> tuple[str, ...] | None:
-    """Precondition predicates among ``candidates`` to drop so that ``reach`` reaches every goal
-    atom, chosen greedily: one that unblocks the goal on its own, least supported first, else the
-    one that reaches the most new atoms. None when the goal is not blocked that way (only a search can tell), or no drop of candidates
-    unblocks it."""
+def unblocking_step(reach: Reachability, candidates, support: dict[str, float],
+                    dropped=()) -> tuple[str, ...] | None:
+    """Precondition predicates among ``candidates`` to drop, besides those ``dropped`` already, so
+    that ``reach`` reaches every goal atom, chosen greedily: one that unblocks the goal on its
+    own, least supported first, else the one that reaches the most new atoms. None when the goal
+    is not blocked that way (only a search can tell), or no drop of candidates unblocks it."""
     goal = reach.goal
-    drop: list[str] = []
-    reached = reach.reached()
+    drop: list[str] = list(dropped)
+    reached = reach.reached(frozenset(drop))
     while not goal <= reached:
         best = None
         for p in sorted(set(candidates) & reach.blocking(reached) - set(drop)):
@@ -171,7 +172,7 @@ def unblocking_step(reach: Reachability, candidates, support: dict[str, float]) 
             return None
         drop.append(best[1])
         reached = best[2]
-    return tuple(drop) or None
+    return tuple(drop[len(dropped):]) or None
 
 
 def next_step(pending: list, dropped) -> tuple[str, ...] | None:

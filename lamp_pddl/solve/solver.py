@@ -124,6 +124,7 @@ class Solver(Replanning):
         learned_resets = any(op.resets for op in domain.operators)
         steps = 0
         dropped: list[str] = []
+        reach: tuple = (None, None)  # (planning model it is of, its Reachability)
         while True:
             model_domain = without_learned_resets(domain, {}) if result.learned_resets_dropped else domain
             planning_domain = with_resets(relax(model_domain, set(dropped)) if dropped else model_domain,
@@ -136,8 +137,12 @@ class Solver(Replanning):
             self.progress.phase = "task planning"
             relaxable = sorted({p for step in pending for p in step} - set(dropped)) \
                 if steps < cfg.max_relaxations else []
-            unblock = unblocking_step(Reachability(planning_domain, bound), relaxable, support) if relaxable else None
-            if unblock is not None:  # no plan reaches the goal, arguments aside: no need to ask the planner
+            unblock = None
+            if relaxable:
+                if reach[0] != model_before:  # ground once per planning model (12 Jenga blocks: 1.7 s)
+                    reach = (model_before, Reachability(with_resets(model_domain, result.repairs), bound))
+                unblock = unblocking_step(reach[1], relaxable, support, dropped)
+            if unblock is not None:  # no plan reaches the goal even without deletes: no need to ask the planner
                 dropped += unblock
                 steps += 1
                 continue

@@ -74,6 +74,12 @@ def test_when_no_single_drop_unblocks_the_one_that_reaches_most_goes_first():
     problem = Problem("p", TWO, TWO_CANS.objects, set(), {HOLD(G1, C2), WAVE(G1)})
     assert unblocking_step(Reachability(TWO, problem), ["gripper_can_1", "gripper_can_3"], SUPPORT) == \
         ("gripper_can_1", "gripper_can_3")  # NEAR opens two holds, FAR one wave
+    # what an earlier step dropped counts as dropped, and is not returned again
+    assert unblocking_step(Reachability(TWO, problem), ["gripper_can_3"], SUPPORT, ["gripper_can_1"]) == \
+        ("gripper_can_3",)
+    assert unblocking_step(Reachability(TWO, problem), ["gripper_can_1"], SUPPORT, ["gripper_can_3"]) == \
+        ("gripper_can_1",)
+    assert unblocking_step(Reachability(TWO, problem), [], SUPPORT, ["gripper_can_1", "gripper_can_3"]) is None
 
 
 def test_a_large_problem_is_checked_with_arguments_ignored(monkeypatch):
