@@ -99,3 +99,46 @@ def test_next_step_skips_what_is_dropped_already():
     pending = [("free_a", "free_b"), ("x",), ("y",)]
     assert next_step(pending, ["x", "free_a"]) == ("free_b",)
     assert next_step(pending, ["x"]) == ("y",) and next_step(pending, []) is None
+
+
+def test_the_solver_drops_what_blocks_the_goal_before_asking_the_planner(tmp_path, monkeypatch):
+    # the Dinner hand model of test_placeable, its grasp needing the glass "on a table": the test
+    # glass stands on the side table, 4.5 cm lower than the model's dining-table relation, so no
+    # grasp applies. The support order drops loc_glass_0 first (which holds anyway); with one
+    # relaxation step only that would leave no plan.
+    from hand_models import load_hand_model
+    from test_placeable import DOMAIN, RELATIONS
+
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.solve.run import make_planner
+    from lamp_pddl.solve.solver import SolveConfig, Solver
+
+    blocked = DOMAIN.replace(""":parameters (?g - gripper ?o - glass)
+  :precondition (and (gripper_glass_0 ?g ?o))""", """:parameters (?g - gripper ?o - glass ?t - table)
+  :precondition (and (gripper_glass_0 ?g ?o) (table_glass_1 ?t ?o))""")
+    blocked = blocked.rstrip()[:-1] + """ (:action release
+  :parameters (?g - gripper ?o - glass)
+  :precondition (and (gripper_glass_1 ?g ?o))
+  :effect (and (gripper_glass_0 ?g ?o) (not (gripper_glass_1 ?g ?o)))))
+"""  # the goal has the hand let go
+    assert blocked.count("(:action") == 3
+    model = load_hand_model(tmp_path, {"domain.pddl": blocked, "expert.yaml": RELATIONS})
+    support = {"loc_glass_0": 0.2, "table_glass_1": 0.5, "gripper_glass_1": 0.9}
+    monkeypatch.setattr(type(model), "relation_support", lambda self: support)
+    assert relaxation_order(model, model.to_domain())[0] == ("loc_glass_0",)
+    asked = []
+
+    class Recording:
+        name = "recording"
+
+        def plans(self, domain, problem, k, timeout):
+            asked.append(sorted(a.predicate.name for a in domain.operator_named("grasp").preconditions))
+            yield from make_planner().plans(domain, problem, k, timeout)
+
+    refined = []
+    monkeypatch.setattr(Solver, "_refine", lambda self, ctx, plan, *rest: refined.append([s.pddl() for s in plan]))
+    r = Solver(model, Recording(), config=SolveConfig(k=1, timeout=60, max_relaxations=1)).solve(
+        get_domain("dinner").test_tasks()["dinner_b0g1_l0"]())
+    assert r.relaxed == ("table_glass_1",) and r.status == "refinement_failed"
+    assert asked and all(a == ["gripper_glass_0"] for a in asked)  # never the blocked model
+    assert refined and refined[0][0].startswith("(grasp gripper1 glass1 ")
