@@ -58,16 +58,18 @@ class Reachability:
 
     def __init__(self, domain, problem):
         objects = _objects_by_type(domain, problem)
-        self.ground = _ground(domain, objects) if _n_ground(domain, objects) <= GROUND_LIMIT else None
-        if self.ground is None:
-            self.ops = sorted({(tuple(sorted({a[0] for a in pre})), tuple(sorted({(a[0],) for a in add})))
-                               for pre, add in _ground(domain, objects, lifted=True)})
-            self.ops = [(tuple((p,) for p in pre), add) for pre, add in self.ops]
-            erase = lambda atoms: {(a.predicate.name,) for a in atoms}
-        else:
+        self.ground: list | None = None
+        """The ground operators as ``(precondition atoms, added atoms)``; None: arguments ignored."""
+        if _n_ground(domain, objects) <= GROUND_LIMIT:
+            atom = lambda a: (a.predicate.name, tuple(o.name for o in a.objects))  # noqa: E731
+            self.ground = _ground(domain, objects)
             self.ops = self.ground
-            erase = lambda atoms: {(a.predicate.name, tuple(o.name for o in a.objects)) for a in atoms}
-        self.init, self.goal = frozenset(erase(problem.init)), frozenset(erase(problem.goal))
+        else:
+            atom = lambda a: (a.predicate.name,)  # noqa: E731
+            self.ops = sorted({(tuple(sorted({atom(a) for a in op.preconditions})),
+                                tuple(sorted({atom(a) for a in op.add_effects} | {(r.none.name,) for r in op.resets})))
+                               for op in domain.operators if _groundings(op, objects)})
+        self.init, self.goal = frozenset(map(atom, problem.init)), frozenset(map(atom, problem.goal))
         self.waiting: dict[tuple, list[int]] = {}
         for i, (pre, _) in enumerate(self.ops):
             for a in set(pre):
@@ -117,37 +119,42 @@ def _objects_by_type(domain, problem) -> dict[str, list[str]]:
     return out
 
 
+def _groundings(op, objects) -> int:
+    """How many groundings of ``op`` the objects allow at most (0: none, as when two distinct
+    glasses are asked of a scene with one)."""
+    n, per_type = 1, {}
+    for v in op.parameters:
+        n *= len(objects.get(v.type.name, ()))
+        per_type[v.type.name] = per_type.get(v.type.name, 0) + 1
+    if op.distinct_parameters and any(k > len(objects.get(t, ())) for t, k in per_type.items()):
+        return 0
+    return n
+
+
 def _n_ground(domain, objects) -> int:
-    total = 0
-    for op in domain.operators:
-        n = 1
-        for v in op.parameters:
-            n *= len(objects.get(v.type.name, ()))
-        total += n
-    return total
+    return sum(_groundings(op, objects) for op in domain.operators)
 
 
-def _ground(domain, objects, lifted: bool = False) -> list[tuple[tuple, tuple]]:
-    """``(precondition atoms, added atoms)`` per ground operator; ``lifted``: one per operator
-    the problem has objects for, its atoms unground."""
+def _ground(domain, objects) -> list[tuple[tuple, tuple]]:
+    """``(precondition atoms, added atoms)`` of every ground operator, atoms as ``(predicate,
+    object names)``. Not :meth:`~lamp_pddl.pddl.domain.Domain.all_ground_operators`: its checked
+    dataclasses took 12.0 s for a 12-block Jenga tower's 18,018 groundings, these tuples 1.3 s."""
     from itertools import product
 
     out = []
     for op in domain.operators:
-        choices = [objects.get(v.type.name, []) for v in op.parameters]
-        if any(not c for c in choices) or (op.distinct_parameters and len(op.parameters) > len(
-                {o for c in choices for o in c})):
-            continue
-        for combo in ([None] if lifted else product(*choices)):
-            if combo is not None and op.distinct_parameters and len(set(combo)) < len(combo):
+        names = [v.name for v in op.parameters]
+        pairs = [(names.index(a.name), names.index(b.name)) for a, b in op.inequalities]
+        for combo in product(*(objects.get(v.type.name, []) for v in op.parameters)):
+            if any(combo[i] == combo[j] for i, j in pairs):
                 continue
-            sub = {} if combo is None else {v.name: o for v, o in zip(op.parameters, combo)}
-            arg = lambda x: sub.get(x.name, x.name)
-            pre = tuple((a.predicate.name, tuple(arg(x) for x in a.args)) for a in op.preconditions)
-            add = [(a.predicate.name, tuple(arg(x) for x in a.args)) for a in op.add_effects]
-            for r in op.resets:
-                for o in objects.get(r.other_type.name, []):
-                    add.append((r.none.name, (arg(r.parameter), o) if r.position == 0 else (o, arg(r.parameter))))
+            sub = dict(zip(names, combo))
+            arg = lambda x: sub.get(x.name, x.name)  # noqa: E731  (a constant stands for itself)
+            pre = tuple((a.predicate.name, tuple(map(arg, a.args))) for a in op.preconditions)
+            add = [(a.predicate.name, tuple(map(arg, a.args))) for a in op.add_effects]
+            for r in op.resets:  # every object the reset could touch gets its none-relation
+                add += [(r.none.name, (sub[r.parameter.name], o) if r.position == 0 else (o, sub[r.parameter.name]))
+                        for o in objects.get(r.other_type.name, [])]
             out.append((pre, tuple(add)))
     return out
 

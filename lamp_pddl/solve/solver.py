@@ -139,7 +139,7 @@ class Solver(Replanning):
                 if steps < cfg.max_relaxations else []
             unblock = None
             if relaxable:
-                if reach[0] != model_before:  # ground once per planning model (12 Jenga blocks: 1.7 s)
+                if reach[0] != model_before:  # ground once per planning model (12 Jenga blocks: 1.3 s)
                     reach = (model_before, Reachability(with_resets(model_domain, result.repairs), bound))
                 unblock = unblocking_step(reach[1], relaxable, support, dropped)
             if unblock is not None:  # no plan reaches the goal even without deletes: no need to ask the planner
