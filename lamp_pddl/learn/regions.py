@@ -8,7 +8,8 @@ Per ordered type pair (LAMP Sec. 3.1, Def. 2):
    the primary's extent (or the secondary's size): a can anywhere on a 0.9 m table is one slab,
    not 2,000 sparsely visited cells. Rotation cells are
    ``rotation_resolution`` in rotation-feature units.
-2. **Critical cells**: occupancy >= ``cell_threshold`` and at least ``min_demos`` demos.
+2. **Critical cells**: occupancy >= ``cell_threshold`` and at least ``min_demos`` demos (for an
+   object on fixed scenery, ``min_demos`` counts per component instead: see ``RegionConfig``).
 3. **Connected components** of critical cells (cells touching in every coordinate, 3^d
    neighbourhood, same grasp channel) -- the paper labels a 2-D OpenCV image; the grid here is 6-
    to 10-D, so the same labelling is done on the sparse cell graph with SciPy.
@@ -27,7 +28,7 @@ from functools import cached_property
 
 import numpy as np
 
-from lamp_pddl.learn.objects import ROBOT, STATIC, LearnerObject
+from lamp_pddl.learn.objects import MOVABLE, ROBOT, STATIC, LearnerObject
 from lamp_pddl.learn.samples import TypePair
 
 
@@ -38,6 +39,14 @@ class RegionConfig:
     rotation_resolution: float = 0.25
     cell_threshold: float = 0.03
     min_demos: int = 3
+    """Demos a region needs, however few were learned from: per cell (a density), except for an
+    object resting on fixed scenery, where it counts per connected component (a mass). A
+    demonstrator spreads its placements over a whole counter or table: 9 of 20 Cafe demos put
+    the can on the 1.5 m counter, each at its own spot, and no quarter-counter cell saw 3 of them,
+    so a per-cell count left no counter region at all. A robot part's dwell poses (reach poses
+    relative to the base) are just as spread, but they are not relations worth a name (see
+    ``robot_robot_threshold``), and a relation between two movable bodies is a precise one. From
+    about 67 successful demos on, ``cell_threshold`` asks for 3 per cell anyway."""
     region_threshold: float = 0.05
     robot_static_threshold: float = 0.5
     """Region threshold for a robot part against static scenery (where the robot itself dwells)."""
@@ -178,7 +187,10 @@ def learn_regions(types: TypePair, primary: LearnerObject, secondary: LearnerObj
     inverse = inverse.ravel()
     visits = np.unique(np.stack([inverse, demos], axis=1), axis=0)
     counts = np.bincount(visits[:, 0], minlength=len(cells))
-    critical = (counts / n_demos >= cfg.cell_threshold) & (counts >= cfg.min_demos)
+    placement = primary.role == STATIC and secondary.role == MOVABLE
+    critical = counts / n_demos >= cfg.cell_threshold
+    if not placement:
+        critical &= counts >= cfg.min_demos
     regions: list[Region] = []
     threshold = cfg.region_threshold
     if primary.role == ROBOT and secondary.role == STATIC:
@@ -198,9 +210,11 @@ def learn_regions(types: TypePair, primary: LearnerObject, secondary: LearnerObj
         for lab in np.unique(labels):
             member_cells = idx[labels == lab]
             mask = np.isin(inverse, member_cells)
-            support = len(np.unique(demos[mask])) / n_demos
+            visitors = len(np.unique(demos[mask]))
+            support = visitors / n_demos
             x = features[mask]
-            if support < threshold or (reach is not None and np.linalg.norm(x[:, :3].mean(axis=0)) > reach):
+            far = reach is not None and np.linalg.norm(x[:, :3].mean(axis=0)) > reach
+            if support < threshold or visitors < cfg.min_demos or far:
                 continue
             if len(x) > cfg.max_fit_samples:
                 x = x[np.sort(rng.choice(len(x), cfg.max_fit_samples, replace=False))]

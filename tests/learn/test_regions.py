@@ -79,3 +79,48 @@ def test_an_arm_pose_seen_in_few_demos_is_not_a_relation_of_two_robot_parts():
                           RegionConfig(robot_robot_threshold=0.1))
     assert [round(r.support, 2) for r in default] == [1.0]
     assert sorted(round(r.support, 2) for r in loose) == [0.25, 1.0]
+
+
+def _placements(spots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Upright-can rest features, one per spot, on top of a 1.5 m x 0.6 m counter."""
+    counter = LearnerObject("counter1", "counter", STATIC, (0.75, 0.3, 0.575))
+    can = LearnerObject("can1", "can", MOVABLE, (0.03, 0.03, 0.075), "z", 0)
+    n = len(spots)
+    pos = np.column_stack([spots, np.full(n, 0.65)])
+    ident = np.tile([0.0, 0, 0, 1], (n, 1))
+    return counter, can, pair_features(counter, can, np.zeros((n, 3)), ident, pos, ident)
+
+
+def test_a_placement_spread_thinly_over_a_wide_support_is_one_region():
+    """9 of 20 demos put a can on the counter, each at its own spot: no cell of the grid is
+    visited by ``min_demos`` of them, but the visited cells touch, and together they are one
+    region (a cell threshold of 3 demos left Cafe's 40-demo models without a counter)."""
+    rng = np.random.default_rng(0)
+    spots = np.column_stack([rng.uniform(-0.6, 0.6, 9), rng.uniform(-0.2, 0.2, 9)])
+    counter, can, feats = _placements(spots)
+    regions = learn_regions(("counter", "can"), counter, can, feats, np.arange(9), np.full(9, -1, np.int8), 20)
+    assert [round(r.support, 2) for r in regions] == [0.45]
+    assert regions[0].score(feats).min() >= 0.0  # every demonstrated spot is in it
+
+
+def test_a_spot_fewer_than_min_demos_demos_used_is_no_region():
+    """Two demos of twenty put a can at the same spot: below ``min_demos`` (3) demos, no region;
+    a third makes it one."""
+    counter, can, feats = _placements(np.array([[0.3, 0.1], [0.301, 0.1], [0.302, 0.1]]))
+    ch = np.full(3, -1, np.int8)
+    assert learn_regions(("counter", "can"), counter, can, feats[:2], np.arange(2), ch[:2], 20) == []
+    assert len(learn_regions(("counter", "can"), counter, can, feats, np.arange(3), ch, 20)) == 1
+
+
+def test_a_robot_part_spread_thinly_is_still_no_region():
+    """The gripper's reach poses relative to the base, each demo's at its own spot: a robot part's
+    dwell poses keep the per-cell count, so they do not join into one "reaching" relation that
+    every grasp and placement would then split over."""
+    from lamp_pddl.learn.objects import ROBOT
+
+    base, gripper = (LearnerObject(n, n, ROBOT, (0.0, 0.0, 0.0)) for n in ("base", "gripper"))
+    rng = np.random.default_rng(0)
+    reach = np.tile([0.8, -0.1, 0.76, 0, 0, 1, 0, 1, 0], (20, 1))
+    reach[:, :2] += np.column_stack([np.linspace(-0.2, 0.2, 20), rng.uniform(-0.02, 0.02, 20)])
+    regions = learn_regions(("base", "gripper"), base, gripper, reach, np.arange(20), np.full(20, -1, np.int8), 20)
+    assert regions == []
