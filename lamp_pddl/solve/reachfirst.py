@@ -13,16 +13,15 @@ release, retreat -- and on the seed-0 200-demo Cafe model 8, 16, 20 and 24 cans 
 model whose plans never drive").
 
 This is a predicate-abstraction relaxation (paper App. F) tried *first*, because it is cheap to
-find out: the relaxed model plans and refines its first plan for a share of the time
+find out: the relaxed model plans and refines its top-k plans for a share of the time
 (:data:`RELAXED_ATTEMPT`), and when that does not solve the task the solve starts again with
 the whole model for the rest. It is the default for learned models (:func:`default_share`);
 hand-written expert models are planned as written. Measured on the 200-demo models
 (``docs/results/experiments/reach-first``): with half the time and 20 relaxed plans, learned Cafe
 solved 40 of 42 runs (24 without) and Dinner 38 (40 without), because the relaxed Dinner plans
 of 6 or more objects did not refine and cost those tasks half their time. Those plans had put
-glasses at bowls' markers, which :mod:`lamp_pddl.solve.placeable` rules out; with it and the
-one-plan attempt, Cafe solved 39 of 42 (median 17.7 s, the expert's 17.0 s) and Dinner 42 of 42
-(median 9.4 s, the expert's 7.6 s).
+glasses at bowls' markers, which :mod:`lamp_pddl.solve.placeable` rules out; with it, Cafe
+solved 41 of 42 and Dinner 42 of 42 (round 4).
 """
 from __future__ import annotations
 
@@ -79,14 +78,17 @@ def default_share(model) -> float:
     return 0.0 if "expert" in model.config else LEARNED_SHARE
 
 
-RELAXED_ATTEMPT = {"k": 1, "max_plan_share": 0.25}
-"""How the relaxed model is solved (:class:`~lamp_pddl.solve.solver.SolveConfig` fields): its
-first plan only, given up when it goes a quarter of the time left without reaching a new step.
-The attempt's time is the whole model's loss when it fails. With a half share and the solve's
-own settings, 39 of the 40 learned Cafe solves of ``docs/results/experiments/reach-first`` were
-relaxed solves of their first plan, while every learned Dinner task with 6 or more objects spent
-its 60 s on relaxed plans that did not refine (a traced ``dinner_b3g3_l0``, seed 0: five plans
-in 60 s, four of them stuck at their fourth step, where a glass was to stand at a bowl's place)."""
+RELAXED_ATTEMPT = {"max_plan_share": 0.25}
+"""How the relaxed model is solved (:class:`~lamp_pddl.solve.solver.SolveConfig` fields): the
+solve's own top-k plans, each given up when it goes a quarter of the time left without reaching
+a new step. The attempt's time is the whole model's loss when it fails. Its first plan only
+(``k`` 1, rounds 2 and 3 of the experiment) had cut the time that relaxed Dinner plans wasted
+by putting a glass at a bowl's place (a traced ``dinner_b3g3_l0``, seed 0: five plans in 60 s,
+four of them stuck at their fourth step); placeable rules those plans out, and with one plan
+learned Cafe lost tasks whose second relaxed plan refines (``cafe20_s6_l0``, seed 1, 200 demos:
+the first failed after 28 s, the whole model's 174-step plan took Fast Downward 68 s, and the
+second relaxed plan refines in 33 s). Round 4, both on one machine: 41 of 42 Cafe and 42 of 42
+Dinner runs either way, and the two whose first relaxed plan failed took 34 s instead of 70-78 s."""
 
 
 def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, share: float):

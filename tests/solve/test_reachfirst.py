@@ -48,8 +48,9 @@ def test_the_whole_model_gets_the_rest_of_the_time_and_both_attempts_count():
 
     r = solve_reach_first(solve, model, task, grippers, 100.0, 0.4)
     relaxed = without_predicates(model, placement_predicates(model, task.scene, grippers))
-    # the relaxed model gets its first plan only, given up at a quarter of its time without progress
-    assert calls[0] == (len(relaxed.actions), 40.0, {"k": 1, "max_plan_share": 0.25})
+    # the relaxed model gets the solve's own top-k plans, each given up at a quarter of its time
+    # without progress
+    assert calls[0] == (len(relaxed.actions), 40.0, {"max_plan_share": 0.25})
     assert calls[1][0] == len(model.actions) and 99.0 < calls[1][1] <= 100.0 and calls[1][2] == {}
     assert (r.status, r.plans_tried, r.samples, r.replans, r.relaxed) == ("solved", 2, 10, 2, ())
     assert r.times["task_planning"] == pytest.approx(2.0) and "reach-first attempt: timeout" in r.detail
