@@ -113,6 +113,9 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
                                         f"{name}_out_of_bounds")
         if collides(q):
             raise MotionPlanningFailure(f"{name} configuration is in collision", None, f"{name}_in_collision")
+    # within the tolerance above but outside the bounds OMPL is given, a start is no valid state
+    # to OMPL ("start tree could not be initialized"), and every attempt fails
+    q_start, q_goal = np.clip(q_start, lower, upper), np.clip(q_goal, lower, upper)
     t0 = time.perf_counter()
     straight = densify(robot, np.stack([q_start, q_goal]), cfg)
     clear = first_collision(straight, collides) is None

@@ -96,3 +96,25 @@ def test_other_ompl_planners_work(make_backend):
     (a, c), = _queries(b, "panda", 1, seed=6)[0][:1]
     path = b.plan_motion(c, a, MotionConfig(planner="RRT", timeout=5.0))
     assert _independent_check("panda", path)
+
+
+def test_a_start_on_its_joint_limit_within_tolerance_is_planned_from(make_backend):
+    """A start a rounding error outside a joint's limit passes the bounds check (1e-9), but
+    to OMPL it is outside the space: every attempt failed with "start tree could not be
+    initialized". It is clipped into the bounds first."""
+    from lamp_pddl.backends.pinocchio.motion import plan_path
+
+    b = make_backend("panda")
+    (a, c), = _queries(b, "panda", 1, seed=7)[0][:1]
+    robot, _ = b._need()
+    lower, upper = b._lower.copy(), b._upper.copy()
+    if c[0] > a[0]:  # the start's first joint sits just outside the limit on its side
+        lower[0] = a[0] + 5e-10
+    else:
+        upper[0] = a[0] - 5e-10
+    stats: dict = {}
+    path = plan_path(robot, a, c, lower, upper, b.config_collides, MotionConfig(seed=0), stats, b._active(None))
+    assert not stats["straight_line"]  # OMPL planned it (the wall is in the way)
+    np.testing.assert_allclose(path[0], a, atol=1e-9)
+    np.testing.assert_allclose(path[-1], c)
+    assert np.all(path >= lower) and np.all(path <= upper) and _independent_check("panda", path)
