@@ -84,11 +84,13 @@ solve's own top-k plans, each given up when it goes a quarter of the time left w
 a new step. The attempt's time is the whole model's loss when it fails. Its first plan only
 (``k`` 1, rounds 2 and 3 of the experiment) had cut the time that relaxed Dinner plans wasted
 by putting a glass at a bowl's place (a traced ``dinner_b3g3_l0``, seed 0: five plans in 60 s,
-four of them stuck at their fourth step); placeable rules those plans out, and with one plan
-learned Cafe lost tasks whose second relaxed plan refines (``cafe20_s6_l0``, seed 1, 200 demos:
-the first failed after 28 s, the whole model's 174-step plan took Fast Downward 68 s, and the
-second relaxed plan refines in 33 s). Round 4, both on one machine: 41 of 42 Cafe and 42 of 42
-Dinner runs either way, and the two whose first relaxed plan failed took 34 s instead of 70-78 s."""
+four of them stuck at their fourth step); placeable rules those plans out. With one plan, a
+task whose first relaxed plan fails goes to the whole model, which can take longer than the
+rest of the time (a traced ``cafe20_s6_l0``, seed 1, 200 demos, beside an evaluation: the first
+relaxed plan failed after 28 s and the whole model's 174-step plan took Fast Downward 68 s; with
+top-k the second relaxed plan refined in 33 s). Round 4, both on one machine: 41 of 42 Cafe and
+42 of 42 Dinner runs either way, and the two whose first relaxed plan failed took 34 s instead
+of 70-78 s."""
 
 
 def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, share: float):

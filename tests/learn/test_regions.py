@@ -81,7 +81,7 @@ def test_an_arm_pose_seen_in_few_demos_is_not_a_relation_of_two_robot_parts():
     assert sorted(round(r.support, 2) for r in loose) == [0.25, 1.0]
 
 
-def _placements(spots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _placements(spots: np.ndarray) -> tuple[LearnerObject, LearnerObject, np.ndarray]:
     """Upright-can rest features, one per spot, on top of a 1.5 m x 0.6 m counter."""
     counter = LearnerObject("counter1", "counter", STATIC, (0.75, 0.3, 0.575))
     can = LearnerObject("can1", "can", MOVABLE, (0.03, 0.03, 0.075), "z", 0)
@@ -103,7 +103,7 @@ def test_a_placement_spread_thinly_over_a_wide_support_is_one_region():
     assert regions[0].score(feats).min() >= 0.0  # every demonstrated spot is in it
 
 
-def test_a_spot_fewer_than_min_demos_demos_used_is_no_region():
+def test_a_spot_seen_in_fewer_than_min_demos_demos_is_no_region():
     """Two demos of twenty put a can at the same spot: below ``min_demos`` (3) demos, no region;
     a third makes it one."""
     counter, can, feats = _placements(np.array([[0.3, 0.1], [0.301, 0.1], [0.302, 0.1]]))
