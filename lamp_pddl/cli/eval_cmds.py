@@ -65,7 +65,7 @@ def add_commands(sub) -> None:
     p.add_argument("--timeout", type=float, default=120.0, help="seconds per solve (default 120)")
     p.add_argument("--k", type=int, default=20, help="plans to try per solve")
     p.add_argument("--reach-first", type=float, default=None, metavar="SHARE",
-                   help="as `lamp-pddl solve --reach-first` (default 0.5 for the learned models, 0 for the expert "
+                   help="as `lamp-pddl solve --reach-first` (default 1 for the learned models, 0 for the expert "
                         "model; a results directory evaluated before this default: pass --reach-first 0 to resume)")
     p.add_argument("--topk", default="oneshot")
     p.add_argument("--planner", default="fast-downward")

@@ -14,11 +14,11 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     from lamp_pddl.solve.run import solve_task
     from lamp_pddl.task import Task
 
-    if args.reach_first is not None and not 0.0 <= args.reach_first < 1.0:
+    if args.reach_first is not None and not 0.0 <= args.reach_first <= 1.0:
         from lamp_pddl.errors import InputError
 
-        raise InputError("--reach-first", f"must be a share of the timeout in [0, 1), got {args.reach_first}",
-                         "e.g. --reach-first 0.5 (0: off)")
+        raise InputError("--reach-first", f"must be a share of the timeout in [0, 1], got {args.reach_first}",
+                         "e.g. --reach-first 1 (0: off)")
     model = load_any_model(args.model)
     task = Task.load(args.task)
     progress = SolveProgress()
@@ -94,9 +94,9 @@ def add_commands(sub) -> None:
     p.add_argument("--k", type=int, default=20, help="plans to try")
     p.add_argument("--reach-first", type=float, default=None, metavar="SHARE",
                    help="first try for this share of the timeout without the robot's placement relations (where the "
-                        "base and hand stand), which refinement's whole-body reach finds, its first plan only; then "
-                        "the whole model (default 0.5 for a learned model, 0 (off) for a hand-written expert model; "
-                        "see lamp_pddl/solve/reachfirst.py)")
+                        "base and hand stand), which refinement's whole-body reach finds, its top-k plans; then the "
+                        "whole model for the time left (default 1, all of it, for a learned model, 0 (off) for a "
+                        "hand-written expert model; see lamp_pddl/solve/reachfirst.py)")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds for the whole solve")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--backend", default="pinocchio")

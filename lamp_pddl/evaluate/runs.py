@@ -101,9 +101,9 @@ class EvalConfig:
             raise InputError("--jobs", f"must be a positive count or -1 (all cores), got {self.jobs}", "e.g. --jobs 2")
         if self.timeout <= 0:
             raise InputError("--timeout", f"must be positive, got {self.timeout}", "e.g. --timeout 120")
-        if self.reach_first is not None and not 0.0 <= self.reach_first < 1.0:
-            raise InputError("--reach-first", f"must be a share of the timeout in [0, 1), got {self.reach_first}",
-                             "e.g. --reach-first 0.5 (0: off)")
+        if self.reach_first is not None and not 0.0 <= self.reach_first <= 1.0:
+            raise InputError("--reach-first", f"must be a share of the timeout in [0, 1], got {self.reach_first}",
+                             "e.g. --reach-first 1 (0: off)")
         known = get_domain(self.domain).test_tasks()
         unknown = [t for t in self.tasks or () if t not in known]
         if unknown:

@@ -14,8 +14,8 @@ model whose plans never drive").
 
 This is a predicate-abstraction relaxation (paper App. F) tried *first*, because it is cheap to
 find out: the relaxed model plans and refines its top-k plans for a share of the time
-(:data:`RELAXED_ATTEMPT`), and when that does not solve the task the solve starts again with
-the whole model for the rest. It is the default for learned models (:func:`default_share`);
+(:data:`RELAXED_ATTEMPT`, :data:`LEARNED_SHARE`), and when that ends without a solve the solve
+starts again with the whole model for the rest. It is the default for learned models (:func:`default_share`);
 hand-written expert models are planned as written. Measured on the 200-demo models
 (``docs/results/experiments/reach-first``): with half the time and 20 relaxed plans, learned Cafe
 solved 40 of 42 runs (24 without) and Dinner 38 (40 without), because the relaxed Dinner plans
@@ -68,8 +68,15 @@ def without_predicates(model, drop: set[str]):
     return replace(model, actions=tuple(actions))
 
 
-LEARNED_SHARE = 0.5
-"""The default share for a learned model (see :func:`default_share`)."""
+LEARNED_SHARE = 1.0
+"""The default share for a learned model (see :func:`default_share`): all of the time, so the
+whole model gets what the relaxed attempt leaves when it runs out of plans, not when it runs out
+of time. With half the time (0.5, before) no relaxed attempt that timed out was followed by a
+solve of the whole model in the committed Cafe, Dinner and Jenga rows (the whole model's plans of
+100 or more steps took Fast Downward 50-70 s), and three relaxed attempts that had only run out
+of time, traced with all of it, solved (the seed-1 Cafe models: ``cafe24_s6_l0`` at 200 demos in
+103 s, ``cafe16_s6_l0`` and ``cafe20_s6_l0`` at 160 demos in 96 and 132 s, validation included).
+The whole model's rescues came after relaxed attempts that failed within 35 s."""
 
 
 def default_share(model) -> float:
@@ -93,13 +100,19 @@ top-k the second relaxed plan refined in 33 s). Round 4, both on one machine: 41
 of 70-78 s."""
 
 
+MIN_SECOND_ATTEMPT = 1.0
+"""Seconds the whole model needs left to be tried after a relaxed attempt; with less the solve
+ends with the relaxed attempt's result, inside its timeout."""
+
+
 def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, share: float):
     """``solve(model, timeout, **config)`` (a :class:`~lamp_pddl.solve.results.SolveResult`;
     ``config``: :class:`~lamp_pddl.solve.solver.SolveConfig` fields to change) first with the
     placement relations relaxed, for at most ``share`` of ``timeout`` and as
     :data:`RELAXED_ATTEMPT` says, then, unless that solved the task, with the whole model for the
-    rest. The result counts both attempts (times, plans, samples); ``relaxed`` names the
-    placement relations when the relaxed attempt solved it."""
+    rest (when :data:`MIN_SECOND_ATTEMPT` seconds or more are left). The result counts both
+    attempts (times, plans, samples); ``relaxed`` names the placement relations when the relaxed
+    attempt solved it."""
     drop = placement_predicates(model, task.scene, grippers)
     if not drop:
         return solve(model, timeout)
@@ -108,7 +121,13 @@ def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, sh
     if first.status == "solved":
         first.relaxed = tuple(sorted(drop)) + tuple(first.relaxed)
         return first
-    second = solve(model, max(1.0, timeout - (time.monotonic() - t0)))
+    left = timeout - (time.monotonic() - t0)
+    if left < MIN_SECOND_ATTEMPT:
+        first.detail = "; ".join(x for x in (f"reach-first attempt: {first.status} after "
+                                             f"{first.times.get('total', 0.0):.1f} s; the whole model not tried "
+                                             f"({max(0.0, left):.1f} s left)", first.detail) if x)
+        return first
+    second = solve(model, left)
     for key in ("abstraction", "task_planning", "refinement"):
         second.times[key] = second.times.get(key, 0.0) + first.times.get(key, 0.0)
     second.times["total"] = time.monotonic() - t0

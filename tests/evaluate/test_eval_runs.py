@@ -46,8 +46,8 @@ def test_every_solve_is_recorded_validated_and_summarised(results):
     # every row names the code that solved it (and a learned row the code that learned its model)
     assert {r["code"] for r in rows} == {code_digest()} == {record["code"]}
     assert {r["learned_with"] for r in learned} == {code_digest()}
-    # the share each solve gave reach-first (the default: 0.5 learned, 0 for the hand-written model)
-    assert [r["reach_first"] for r in rows] == [0.0, 0.0, 0.5, 0.5]
+    # the share each solve gave reach-first (the default: 1 learned, 0 for the hand-written model)
+    assert [r["reach_first"] for r in rows] == [0.0, 0.0, 1.0, 1.0]
     assert (out / "models" / "n20_s0" / "domain.pddl").is_file()
     summary = (out / "summary.md").read_text()
     assert "| learned | 20 (" in summary and "| pack2_layout0 | 2 | 1/1 | 1/1 |" in summary
@@ -85,7 +85,7 @@ def test_a_config_written_before_reach_first_resumes_only_with_it_off(results, t
     copy = tmp_path / "old"
     shutil.copytree(out, copy)
     config = json.loads((copy / "config.json").read_text())
-    assert config.pop("reach_first") is None  # the default: each model's own (0.5 learned, 0 expert)
+    assert config.pop("reach_first") is None  # the default: each model's own (1 learned, 0 expert)
     (copy / "config.json").write_text(json.dumps(config))
     again = list(args)
     again[again.index("-o") + 1] = str(copy)

@@ -56,6 +56,22 @@ def test_the_whole_model_gets_the_rest_of_the_time_and_both_attempts_count():
     assert r.times["task_planning"] == pytest.approx(2.0) and "reach-first attempt: timeout" in r.detail
 
 
+def test_a_relaxed_attempt_that_used_the_time_ends_the_solve_without_the_whole_model():
+    task, grippers = _scene_and_grippers("cafe", "cafe2_s2_l0")
+    model = load_any_model("expert:cafe")
+    calls = []
+
+    def solve(m, limit, **config):
+        calls.append(limit)
+        return SolveResult("timeout", 2, plans_tried=1, samples=5, times={"total": 3.0}, detail="no plan refined")
+
+    r = solve_reach_first(solve, model, task, grippers, 0.5, 1.0)  # less than a second: nothing left after it
+    assert calls == [0.5]
+    assert (r.status, r.plans_tried, r.samples) == ("timeout", 1, 5)
+    assert r.detail.startswith("reach-first attempt: timeout after 3.0 s; the whole model not tried")
+    assert r.detail.endswith("; no plan refined")
+
+
 def test_a_relaxed_solve_names_the_relations_it_left_out():
     task, grippers = _scene_and_grippers("cafe", "cafe2_s2_l0")
     model = load_any_model("expert:cafe")
@@ -81,8 +97,8 @@ def test_reach_first_solves_a_cafe_task_with_real_motion_and_the_trajectory_vali
     assert "drive" not in plan
     assert main(["validate", str(tmp_path / "task.yaml"), str(tmp_path / "out" / "trajectory.npz")]) == 0
     assert main(["solve", "expert:cafe", str(tmp_path / "task.yaml"), "-o", str(tmp_path / "bad"),
-                 "--reach-first", "1"]) == 2
-    assert "--reach-first: must be a share of the timeout in [0, 1)" in capsys.readouterr().err
+                 "--reach-first", "1.5"]) == 2
+    assert "--reach-first: must be a share of the timeout in [0, 1], got 1.5" in capsys.readouterr().err
 
 
 def test_it_is_on_for_a_learned_model_and_off_for_a_hand_written_one():
@@ -90,4 +106,4 @@ def test_it_is_on_for_a_learned_model_and_off_for_a_hand_written_one():
 
     expert = load_any_model("expert:cafe")
     assert default_share(expert) == 0.0
-    assert default_share(replace(expert, config={"seed": 0})) == 0.5  # a learner's config names no expert
+    assert default_share(replace(expert, config={"seed": 0})) == 1.0  # a learner's config names no expert

@@ -57,7 +57,7 @@ def test_two_cans_solved_and_the_written_trajectory_passes_the_validator(model_d
     assert times["total"] >= times["abstraction"] + times["task_planning"] + times["refinement"] + times["validation"]
     assert result["code"] == code_digest()
     assert result["planner"] == {"topk": "oneshot", "engine": "fast-downward", "k": 20, "fd_search": "lama-first-typed"}
-    assert result["reach_first"] == 0.5  # a learned model's default (packing has no placement relations)
+    assert result["reach_first"] == 1.0  # a learned model's default (packing has no placement relations)
     assert (out / "problem.pddl").read_text().startswith("(define (problem")
     # an independent check of the files, through the CLI
     assert main(["validate", str(task_file), str(out / "trajectory.npz")]) == 0
