@@ -46,6 +46,7 @@ class GoalAgendaPlanner:
     past that it is given up for the full search."""
 
     name = "agenda"
+    runs_an_engine = True  # as OneshotPlanner's: it hands the engine to its inner planner
 
     def __init__(self, engine: str = "fast-downward", search: str = "lama-first-typed", inner=None,
                  chunk: int = 3, share: float = 1.0):

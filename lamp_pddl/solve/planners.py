@@ -194,6 +194,10 @@ class OneshotPlanner:
     Downward search (:data:`FAST_DOWNWARD_SEARCHES`); other engines ignore it."""
 
     name = "oneshot"
+    runs_an_engine = True
+    """It takes a unified-planning engine name and a Fast Downward search (``--planner``,
+    ``--fd-search``); :func:`~lamp_pddl.solve.run.make_planner` passes them to any planner class
+    that says so, a plugged-in one too."""
 
     def __init__(self, engine: str = "fast-downward", forbid: str = "supersequences",
                  search: str = "lama-first-typed"):

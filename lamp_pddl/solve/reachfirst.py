@@ -15,13 +15,14 @@ model whose plans never drive").
 This is a predicate-abstraction relaxation (paper App. F) tried *first*, because it is cheap to
 find out: the relaxed model plans and refines its top-k plans for a share of the time
 (:data:`RELAXED_ATTEMPT`, :data:`LEARNED_SHARE`), and when that ends without a solve the solve
-starts again with the whole model for the rest. It is the default for learned models (:func:`default_share`);
-hand-written expert models are planned as written. Measured on the 200-demo models
+starts again with the whole model for the rest. It is the default for learned models
+(:func:`default_share`); hand-written expert models are planned as written. Measured on the 200-demo models
 (``docs/results/experiments/reach-first``): with half the time and 20 relaxed plans, learned Cafe
 solved 40 of 42 runs (24 without) and Dinner 38 (40 without), because the relaxed Dinner plans
 of 6 or more objects did not refine and cost those tasks half their time. Those plans had put
 glasses at bowls' markers, which :mod:`lamp_pddl.solve.placeable` rules out; with it, Cafe
-solved 41 of 42 and Dinner 42 of 42 (round 4).
+solved 41 of 42 and Dinner 42 of 42 (round 4), and with all of the time for the relaxed attempt
+(:data:`LEARNED_SHARE`) Cafe 42 of 42 (round 5).
 """
 from __future__ import annotations
 
@@ -76,7 +77,10 @@ solve of the whole model in the committed Cafe, Dinner and Jenga rows (the whole
 100 or more steps took Fast Downward 50-70 s), and three relaxed attempts that had only run out
 of time, traced with all of it, solved (the seed-1 Cafe models: ``cafe24_s6_l0`` at 200 demos in
 103 s, ``cafe16_s6_l0`` and ``cafe20_s6_l0`` at 160 demos in 96 and 132 s, validation included).
-The whole model's rescues came after relaxed attempts that failed within 35 s."""
+The whole model's rescues came after relaxed attempts that failed within 35 s. In the Cafe
+evaluation with all of the time (round 5 of ``docs/results/experiments/reach-first``) the
+learned models solved 30, 42, 42, 40 and 42 of 42 runs at 40-200 demos, against 30, 42, 41, 39
+and 41 with half; none lost."""
 
 
 def default_share(model) -> float:

@@ -23,10 +23,12 @@ from lamp_pddl.solve.solver import SolveConfig, SolveResult, Solver
 
 
 def make_planner(topk: str = "oneshot", engine: str = "fast-downward", fd_search: str = "lama-first-typed"):
-    """The plan generator ``topk``; ``oneshot`` (and ``agenda``, through it) runs ``engine``
-    (with ``fd_search`` when that is Fast Downward, :data:`~lamp_pddl.solve.planners.FAST_DOWNWARD_SEARCHES`)."""
+    """The plan generator ``topk``; a class with ``runs_an_engine`` true (``oneshot``, and
+    ``agenda`` through it) is given ``engine`` and ``fd_search`` (used when the engine is Fast
+    Downward, :data:`~lamp_pddl.solve.planners.FAST_DOWNWARD_SEARCHES`); the others run their own
+    planner."""
     cls = PLANNERS.get(topk)
-    return cls(engine, search=fd_search) if topk in ("oneshot", "agenda") else cls()
+    return cls(engine, search=fd_search) if getattr(cls, "runs_an_engine", False) else cls()
 
 
 def solve_task(model, task, out: str | Path, topk: str = "oneshot", engine: str = "fast-downward", k: int = 20,

@@ -244,6 +244,28 @@ def test_the_fast_downward_search_is_chosen_by_name_and_an_unknown_one_is_refuse
     assert "lama-first-typed" in capsys.readouterr().err
 
 
+def test_a_plugged_in_planner_that_runs_an_engine_is_given_it_and_one_that_does_not_is_not(monkeypatch):
+    from lamp_pddl.solve.planners import PLANNERS
+    from lamp_pddl.solve.run import make_planner
+
+    class WithEngine:
+        runs_an_engine = True
+
+        def __init__(self, engine, search):
+            self.engine, self.search = engine, search
+
+    class OwnPlanner:
+        def __init__(self):
+            self.made = True
+
+    monkeypatch.setitem(PLANNERS._specs, "test-with-engine", WithEngine)
+    monkeypatch.setitem(PLANNERS._specs, "test-own", OwnPlanner)
+    p = make_planner("test-with-engine", "enhsp", "lama-first")
+    assert (p.engine, p.search) == ("enhsp", "lama-first")
+    assert make_planner("test-own", "enhsp").made
+    assert make_planner("agenda").inner.search == "lama-first-typed"  # agenda passes them on
+
+
 def test_a_replan_whose_first_step_no_sample_realises_is_planned_again_without_it(model_dir, monkeypatch):
     # after a divergence the replans from there began with the same unrealisable step (a Cafe
     # drive), each spending the step's whole sample budget: the second replan leaves it out
