@@ -16,8 +16,8 @@ This is a predicate-abstraction relaxation (paper App. F) tried *first*, because
 find out: the relaxed model plans and refines its top-k plans for a share of the time
 (:data:`RELAXED_ATTEMPT`, :data:`LEARNED_SHARE`), and when that ends without a solve the solve
 starts again with the whole model for the rest. It is the default for learned models
-(:func:`default_share`); hand-written expert models are planned as written. Measured on the 200-demo models
-(``docs/results/experiments/reach-first``): with half the time and 20 relaxed plans, learned Cafe
+(:func:`default_share`); hand-written expert models are planned as written. Measured on the
+200-demo models (``docs/results/experiments/reach-first``): with half the time and 20 relaxed plans, learned Cafe
 solved 40 of 42 runs (24 without) and Dinner 38 (40 without), because the relaxed Dinner plans
 of 6 or more objects did not refine and cost those tasks half their time. Those plans had put
 glasses at bowls' markers, which :mod:`lamp_pddl.solve.placeable` rules out; with it, Cafe
@@ -126,10 +126,10 @@ def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, sh
         first.relaxed = tuple(sorted(drop)) + tuple(first.relaxed)
         return first
     left = timeout - (time.monotonic() - t0)
+    attempt = f"reach-first attempt: {first.status} after {first.times.get('total', 0.0):.1f} s"
     if left < MIN_SECOND_ATTEMPT:
-        first.detail = "; ".join(x for x in (f"reach-first attempt: {first.status} after "
-                                             f"{first.times.get('total', 0.0):.1f} s; the whole model not tried "
-                                             f"({max(0.0, left):.1f} s left)", first.detail) if x)
+        first.detail = "; ".join(x for x in (f"{attempt}; the whole model not tried ({max(0.0, left):.1f} s left)",
+                                             first.detail) if x)
         return first
     second = solve(model, left)
     for key in ("abstraction", "task_planning", "refinement"):
@@ -139,6 +139,5 @@ def solve_reach_first(solve, model, task, grippers: set[str], timeout: float, sh
     second.plans_skipped += first.plans_skipped
     second.replans += first.replans
     second.samples += first.samples
-    second.detail = "; ".join(x for x in (f"reach-first attempt: {first.status} after "
-                                          f"{first.times.get('total', 0.0):.1f} s", second.detail) if x)
+    second.detail = "; ".join(x for x in (attempt, second.detail) if x)
     return second
