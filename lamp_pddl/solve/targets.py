@@ -179,9 +179,17 @@ class TargetSampler(RoomRanking):
         reaches (a learned base-body region of the right height: the can 85 cm in front at
         table height), so whole-body IK starts near a standing pose, not metres away. If
         ``step`` adds a relation of the base to that body, its region is the one sampled (a can
-        put on the counter: where the demos stood putting cans there)."""
+        put on the counter: where the demos stood putting cans there). If it adds a relation of
+        the base to the hand (an arm pose: a learned Cafe placement ending with the arm stretched
+        83 cm ahead, spread 3 cm), the base stands where that holds for ``gripper_pose``."""
         q = np.array(state.joints, dtype=float)
         links = self._links(state)
+        base = next((n for n in links if n != self.gripper and n in self.view.vocabulary.index), None)
+        arm = [self._region_atom(a.predicate.name, base, self.gripper) for a in (step.add_effects if step else ())
+               if base is not None and [self._body[o.name] for o in a.objects] == [base, self.gripper]]
+        arm = [r for r in arm if r is not None]
+        if arm:
+            return self._with_base(q, gripper_pose @ self._sample_relative(base, self.gripper, arm[0], 1)[0].inverse())
         held = state.held.get(self.gripper)
         world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
         if held:
@@ -192,7 +200,6 @@ class TargetSampler(RoomRanking):
                 return q
             body = min(movable, key=lambda n: np.linalg.norm(np.subtract(world[n].position, gripper_pose.position)))
             target = world[body]
-        base = next((n for n in links if n != self.gripper and n in self.view.vocabulary.index), None)
         if base is None:
             return q
         types = (self.view.objects[self.view.index(base)].type, self.view.objects[self.view.index(body)].type)

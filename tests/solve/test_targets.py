@@ -133,3 +133,50 @@ def test_after_the_lifts_the_hand_may_leave_any_way(keva_hand):
     lengths = np.linalg.norm(ways, axis=1)
     assert lengths.min() >= 0.03 - 1e-9 and lengths.max() <= 0.15 + 1e-9
     assert (ways[:, 2] < 0).any() and (np.abs(ways[:, :2]).max(axis=1) > 0.08).any()  # down, and further aside
+
+
+STRETCH_EXPERT = {
+    "domain.pddl": """(define (domain cafe_stretch)
+ (:requirements :strips :typing)
+ (:types base gripper table can)
+ (:predicates (base_gripper_0 ?b - base ?g - gripper) (base_gripper_1 ?b - base ?g - gripper))
+ ; stretch the arm ahead of the base (a learned Cafe placement ends so)
+ (:action stretch
+  :parameters (?b - base ?g - gripper)
+  :precondition (and (base_gripper_0 ?b ?g))
+  :effect (and (base_gripper_1 ?b ?g) (not (base_gripper_0 ?b ?g)))))
+""",
+    "expert.yaml": """schema: lamp_pddl.expert/1
+domain: cafe
+relations:
+  base_gripper_1:
+    meaning: the hand 80-86 cm ahead of the base, 74-78 cm up
+    position: {low: [0.80, -0.03, 0.74], high: [0.86, 0.03, 0.78]}
+""",
+}
+
+
+def test_a_reach_whose_step_says_where_the_hand_ends_relative_to_the_base_starts_the_base_there(tmp_path):
+    # a whole-body reach's base seed: where the step's arm pose relative to the base holds for
+    # the hand's target, not where the base stands now (a learned Cafe placement seeded
+    # without it failed 118 of 135 tries in one solve, docs/results/structures.md)
+    from hand_models import cafe_two_cans
+
+    from lamp_pddl.solve.refine import Refiner
+
+    b, view, task, domain, problem = cafe_two_cans(tmp_path, STRETCH_EXPERT)
+    objs = {o.name: o for o in problem.all_objects}
+    step = domain.operator_named("stretch").ground([objs["base1"], objs["gripper1"]], domain.types)
+    refiner = Refiner(b, view)
+    here = np.array(task.initial.joints, float)
+    target = Pose((3.0, -1.5, 0.76))
+    for seed in range(5):
+        refiner.rng = np.random.default_rng(seed)
+        q = refiner._base_seed(task.initial, target, step)
+        assert np.allclose(q[3:], here[3:])  # only the base joints move
+        base = b.forward_kinematics(q)["base"]
+        rel = base.inverse() @ target
+        assert 0.80 - 1e-6 <= rel.position[0] <= 0.86 + 1e-6 and abs(rel.position[1]) <= 0.03 + 1e-6, rel.position
+    # without the step, the seed of before: no base-body region in this model, so the base
+    # where it stands
+    assert np.allclose(refiner._base_seed(task.initial, target, None), here)
