@@ -59,6 +59,12 @@ class MotionConfig:
     and re-checked state by state, and a clipping one is discarded and planned again, so this
     trades OMPL's checks for occasional retries: 0.005 instead of 0.002 took expert Cafe with
     8 cans from 65 s to 43 s."""
+    clip_retry: float = 1.0
+    """When a path clipped an obstacle between OMPL's edge checks (the re-check found a colliding
+    state), the attempts left, at least one more, check edges this many times finer; 1 (the
+    default, which the demonstrator uses) does not. A narrow passage (a plank stood on end 3.5 cm
+    from the next) makes every coarse path clip: a Keva expert solve failed 34 of 34 motions of
+    one step so, each a new candidate pose."""
     max_joint_step: float = 0.02
     """Largest change of a revolute joint between consecutive path states (rad)."""
     max_linear_step: float = 0.01

@@ -162,7 +162,8 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
         raise MotionPlanningFailure(f"OMPL has no planner {cfg.planner!r}", None, "unknown_planner")
     partial = None
     reason = "timeout"
-    for _attempt in range(cfg.attempts):
+    attempts, finer = cfg.attempts, False
+    while stats["attempts"] < attempts:
         ss.clear()
         ss.setStartAndGoalStates(start, goal)
         ss.setPlanner(planner_cls(si))
@@ -191,5 +192,9 @@ def plan_path(robot: RobotModel, q_start: np.ndarray, q_goal: np.ndarray, lower:
             stats["states"] = len(dense)
             return dense
         partial, reason = dense[:bad], "recheck_failed"
+        if cfg.clip_retry > 1 and not finer:  # see MotionConfig.clip_retry
+            finer = True
+            si.setStateValidityCheckingResolution(cfg.validity_resolution / cfg.clip_retry)
+            attempts = max(attempts, stats["attempts"] + 1)
     raise MotionPlanningFailure(f"no collision-free path found ({reason}) with {cfg.planner} in "
-                                f"{cfg.attempts} attempts of {cfg.timeout} s", partial, reason)
+                                f"{stats['attempts']} attempts of {cfg.timeout} s", partial, reason)

@@ -99,7 +99,8 @@ class Motions:
         b = self.backend
         try:
             path = b.plan_motion(q, config=MotionConfig(seed=seed, timeout=self.cfg.motion_timeout,
-                                                        attempts=self.cfg.motion_attempts, active_joints=active))
+                                                        attempts=self.cfg.motion_attempts, active_joints=active,
+                                                        clip_retry=self.cfg.motion_clip_retry))
         except BackendError as exc:
             self.stats.fail(type(exc).__name__)
             return None

@@ -72,6 +72,10 @@ class RefineConfig:
     motion_attempts: int = 1
     """One short OMPL attempt per candidate: another sampled pose is usually cheaper than a
     hard query (the refiner has many candidates; a demonstrator has one target)."""
+    motion_clip_retry: float = 4.0
+    """An attempt whose path clipped an obstacle is followed by one with edges checked this many
+    times finer (:attr:`lamp_pddl.backend.MotionConfig.clip_retry`): another candidate pose
+    would meet the same narrow passage."""
     base_reach_candidates: int = 16
     """Targets an arm move may try with a base drive first, when the arm alone reaches none."""
     lookahead_candidates: int = 24

@@ -118,3 +118,32 @@ def test_a_start_on_its_joint_limit_within_tolerance_is_planned_from(make_backen
     np.testing.assert_allclose(path[0], a, atol=1e-9)
     np.testing.assert_allclose(path[-1], c)
     assert np.all(path >= lower) and np.all(path <= upper) and _independent_check("panda", path)
+
+
+def test_a_path_that_clips_a_thin_obstacle_is_planned_again_with_finer_edge_checks(make_backend):
+    """A slab 0.03 rad thick across the first joint, beside the straight line only where the
+    second joint is near its straight-line value: OMPL's edges at a coarse resolution jump it, the
+    densified re-check finds the clip. With ``clip_retry`` the next attempt checks edges finer and
+    goes around; without it the one attempt fails with ``recheck_failed``."""
+    from lamp_pddl.backends.pinocchio.motion import plan_path
+
+    b = make_backend("panda")
+    (a, c), = _queries(b, "panda", 1, seed=7)[0][:1]
+    robot, _ = b._need()
+    mid = (a + c) / 2
+
+    def collides(q):
+        return b.config_collides(q) or (abs(q[0] - mid[0]) < 0.015 and abs(q[1] - mid[1]) < 0.4)
+
+    coarse = MotionConfig(seed=0, attempts=1, validity_resolution=0.05)
+    with pytest.raises(MotionPlanningFailure) as exc:
+        plan_path(robot, a, c, b._lower, b._upper, collides, coarse, {}, b._active(None))
+    assert exc.value.reason == "recheck_failed"
+    stats: dict = {}
+    path = plan_path(robot, a, c, b._lower, b._upper, collides,
+                     MotionConfig(seed=0, attempts=1, validity_resolution=0.05, clip_retry=20.0), stats,
+                     b._active(None))
+    assert stats["attempts"] == 2
+    np.testing.assert_allclose(path[0], a)
+    np.testing.assert_allclose(path[-1], c)
+    assert not any(collides(q) for q in path)
