@@ -112,7 +112,7 @@ def main() -> None:
         backend = create_backend()
         backend.load(task.scene)
         drop = placement_predicates(model, task.scene, set(backend.grippers))
-        relaxed = drop and default_share(model) > 0  # an expert model is planned whole
+        relaxed = bool(drop) and default_share(model) > 0  # an expert model is planned whole
         variants = [("whole", model)] + ([("relaxed", without_predicates(model, drop))] if relaxed else [])
         for label, m in variants:
             r = measure(m, task, args.reps)
