@@ -29,11 +29,10 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import argparse  # noqa: E402
 import statistics  # noqa: E402
-import tempfile  # noqa: E402
 import time  # noqa: E402
-from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
+from _models import add_model_args, load_model  # noqa: E402
 
 DEFAULT_TASKS = {"cafe": "cafe8_s4_l0,cafe16_s6_l0,cafe24_s6_l0", "packing": "pack2_layout0,pack4_layout0",
                  "dinner": "dinner_b1g1_l0,dinner_b3g3_l0", "keva": "single_pi_3,pi_tower_9",
@@ -85,21 +84,14 @@ def measure(model, task, reps: int) -> dict:
 
 def main() -> None:
     from lamp_pddl.domains import get_domain
-    from lamp_pddl.expert import load_any_model
-    from lamp_pddl.learn.pipeline import learn
     from lamp_pddl.registry import create_backend
     from lamp_pddl.solve.reachfirst import default_share, placement_predicates, without_predicates
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--domain", default="dinner")
-    ap.add_argument("--model", default="", help="a model directory or expert:DOMAIN (default: learn one)")
-    ap.add_argument("--tasks", default="", help="comma-separated test task names")
+    add_model_args(ap, "dinner")
     ap.add_argument("--reps", type=int, default=3)
-    ap.add_argument("--n", type=int, default=200)
-    ap.add_argument("--data", default=str(Path(tempfile.gettempdir()) / "lamp_bench"))
     args = ap.parse_args()
-    model = load_any_model(args.model) if args.model else learn(Path(args.data) / f"{args.domain}{args.n}",
-                                                                 quiet=True)[0]
+    model = load_model(args)
     tasks = get_domain(args.domain).test_tasks()
     names = (args.tasks or DEFAULT_TASKS.get(args.domain, next(iter(tasks)))).split(",")
     unknown = [n for n in names if n not in tasks]

@@ -17,9 +17,9 @@ Run: ``python benchmarks/bench_reduce.py --domain cafe [--model DIR] [--tasks ca
 """
 import argparse
 import statistics
-import tempfile
 import time
-from pathlib import Path
+
+from _models import add_model_args, load_model
 
 DEFAULT_TASKS = {"cafe": "cafe8_s4_l0,cafe16_s6_l0,cafe20_s6_l0", "packing": "pack4_layout0",
                  "dinner": "dinner_b4g4_l0", "keva": "pi_tower_9", "jenga": "jenga_tower_18"}
@@ -27,24 +27,17 @@ DEFAULT_TASKS = {"cafe": "cafe8_s4_l0,cafe16_s6_l0,cafe20_s6_l0", "packing": "pa
 
 def main() -> None:
     from lamp_pddl.domains import get_domain
-    from lamp_pddl.expert import load_any_model
-    from lamp_pddl.learn.pipeline import learn
     from lamp_pddl.registry import create_backend
     from lamp_pddl.solve.planners import PLANNERS, PlannerTimeout
     from lamp_pddl.solve.reduce import reduce_plan
     from lamp_pddl.solve.solver import task_problem
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--domain", default="cafe")
-    ap.add_argument("--model", default="", help="a model directory or expert:DOMAIN (default: learn one)")
-    ap.add_argument("--tasks", default="", help="comma-separated test task names")
+    add_model_args(ap, "cafe")
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=120.0, help="Fast Downward's limit per first plan")
-    ap.add_argument("--n", type=int, default=200)
-    ap.add_argument("--data", default=str(Path(tempfile.gettempdir()) / "lamp_bench"))
     args = ap.parse_args()
-    model = load_any_model(args.model) if args.model else learn(Path(args.data) / f"{args.domain}{args.n}",
-                                                                 quiet=True)[0]
+    model = load_model(args)
     tasks = get_domain(args.domain).test_tasks()
     print(f"{'task':<18} {'steps':>5} {'reduced':>7} {'shortcuts s':>11} {'replay s':>9} {'speed-up':>8} {'same':>5}")
     for name in (args.tasks or DEFAULT_TASKS.get(args.domain, next(iter(tasks)))).split(","):
