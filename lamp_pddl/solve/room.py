@@ -3,7 +3,8 @@
 A box filled from its centre has room for fewer cans than one filled from its sides, and the
 learned region says only "inside the box". So the candidates of a placement are ranked by the
 region's own samples left clear after it (:func:`room_counts`), and candidates that would put a
-body into another of its type are left out before any IK (:meth:`RoomRanking._overlapping`).
+body into another of its type are left out before any IK (:meth:`RoomRanking._overlapping`), as
+are hand poses whose tool point lies inside a body (:meth:`RoomRanking._tool_inside`).
 
 Mixed into :class:`~lamp_pddl.solve.targets.TargetSampler` (uses ``view`` and
 ``_sample_relative``).
@@ -13,6 +14,12 @@ from __future__ import annotations
 import numpy as np
 
 from lamp_pddl.geometry import Pose
+from lamp_pddl.shapes import Box, Cylinder, Tray
+
+
+TOOL_DEPTH = 0.002
+"""How deep (m) a tool point must lie inside a body for :meth:`RoomRanking._tool_inside` to
+rule its pose out: a hand touching a surface is the collision checker's to judge."""
 
 
 class RoomRanking:
@@ -27,6 +34,28 @@ class RoomRanking:
         d = np.array([p.position for p in poses])[:, None, :] - np.array(others)[None, :, :]
         close = (np.hypot(d[..., 0], d[..., 1]) < 2 * ob.radius - 1e-3) & (np.abs(d[..., 2]) < 2 * ob.half_extents[2])
         return close.any(axis=1)
+
+    def _tool_inside(self, poses: list[Pose], world: dict[str, Pose], skip: tuple[str, ...]) -> np.ndarray:
+        """Per gripper pose: does its tool point lie more than :data:`TOOL_DEPTH` inside a body
+        (fixed or movable; a box, cylinder or tray) other than ``skip``? The tool point is on the
+        hand (between the fingertips, or at the palm), so such a pose has the hand in that body
+        whatever IK finds.
+
+        Why: a grasp region sampled about a block lying flat comes in each of the block's
+        equivalent turns, and half of them put the hand under the block, inside the table
+        (learned Jenga, ``arch_3``: the 32 turns nearest the wrist's were all there, so every
+        whole-body reach tried only those and failed IK). One numpy pass per body."""
+        if not poses:
+            return np.zeros(0, dtype=bool)
+        pts = np.array([p.position for p in poses], dtype=float)
+        bodies = [(f.name, f.spec.shape, f.pose) for f in self.view.scene.fixed]
+        bodies += [(m.name, m.shape, world[m.name]) for m in self.view.scene.movable if m.name in world]
+        inside = np.zeros(len(poses), dtype=bool)
+        for name, shape, pose in bodies:
+            # a mesh answers for its bounding box, not its surface (a shelf's or bowl's hollow)
+            if name not in skip and isinstance(shape, (Box, Cylinder, Tray)):
+                inside |= shape.contains(pose.inverse().transform_points(pts), -TOOL_DEPTH)
+        return inside
 
     def _rank_by_room(self, a: str, b: str, region, rels: list[Pose], world: dict[str, Pose]) -> list[Pose]:
         """Placements of ``b`` relative to ``a``, most room left for further ``b``-type bodies first.

@@ -132,8 +132,9 @@ class TargetSampler(RoomRanking):
             return self._placements(b, [world[a] @ rel for rel in self._sample_relative(a, b, region, n)], grasp, g)
         if a == self.gripper and b != held:
             turns = self._symmetries(b)
-            return self._nearest_turn_first([[world[b] @ h @ rel.inverse() for h in turns]
-                                             for rel in self._sample_relative(a, b, region, n)], g)
+            return self._nearest_turn_first(self._tool_clear([[world[b] @ h @ rel.inverse() for h in turns]
+                                                              for rel in self._sample_relative(a, b, region, n)],
+                                                             world, (b, held)), g)
         if held is not None and b == held and self._stays(a, held):
             grasp = g.inverse() @ world[held]
             rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
@@ -170,9 +171,18 @@ class TargetSampler(RoomRanking):
         world = {**state.poses, **{f.name: f.pose for f in self.view.scene.fixed}}
         n, g = self.cfg.candidates, self._links(state)[self.gripper]
         turns = self._symmetries(obj)
-        per_region = [[[world[obj] @ h @ rel.inverse() for h in turns]
-                       for rel in self._sample_relative(self.gripper, obj, r, n)] for r in regions]
+        per_region = [self._tool_clear([[world[obj] @ h @ rel.inverse() for h in turns]
+                                        for rel in self._sample_relative(self.gripper, obj, r, n)], world, (obj,))
+                      for r in regions]
         return self._nearest_turn_first(_interleave(per_region), g)
+
+    def _tool_clear(self, groups: list[list[Pose]], world: dict[str, Pose], skip) -> list[list[Pose]]:
+        """``groups`` of gripper poses without those whose tool point is inside a body other
+        than ``skip`` (:meth:`~lamp_pddl.solve.room.RoomRanking._tool_inside`); empty groups go."""
+        flat = [p for grp in groups for p in grp]
+        inside = iter(self._tool_inside(flat, world, tuple(s for s in skip if s)))
+        kept = [[p for p in grp if not next(inside)] for grp in groups]
+        return [grp for grp in kept if grp]
 
     def _base_seed(self, state: WorldState, gripper_pose: Pose, step=None) -> np.ndarray:
         """Joints with the base where the demos stood relative to the body the hand brings or

@@ -180,3 +180,36 @@ def test_a_reach_whose_step_says_where_the_hand_ends_relative_to_the_base_starts
     # without the step, the seed of before: no base-body region in this model, so the base
     # where it stands
     assert np.allclose(refiner._base_seed(task.initial, target, None), here)
+
+
+def test_hand_poses_with_the_tool_point_inside_the_table_are_left_out_and_the_palm_on_top_stays():
+    # a block lying flat looks the same turned over, so a grasp region sampled about it comes
+    # with the hand under the block too: inside the table. Those turns are no candidates (the
+    # learned Jenga arch_3 tried only them in every whole-body reach, docs/results/structures.md)
+    from types import SimpleNamespace
+
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.expert import load_any_model
+    from lamp_pddl.registry import create_backend
+    from lamp_pddl.solve.abstraction import TaskView
+    from lamp_pddl.solve.refine import Refiner
+
+    task = get_domain("jenga").test_task("arch_3")
+    b = create_backend()
+    b.load(task.scene)
+    b.set_state(task.initial)
+    view = TaskView.create(load_any_model("expert:jenga"), task.scene, b.link_frames, b.grippers)
+    refiner = Refiner(b, view)
+    top = 0.46  # the table's top
+    block = task.initial.poses["block2"]
+    approach = refiner._region_atom("gripper_block_1", refiner.gripper, "block2")
+    targets = refiner._region_targets(refiner.gripper, "block2", approach, task.initial, None)
+    grasps = refiner._grasp_targets(SimpleNamespace(add_effects=()), "block2", task.initial)
+    for poses in (targets, grasps):
+        z = np.array([p.position[2] for p in poses])
+        assert len(poses) >= refiner.cfg.candidates and z.min() > top - 0.002, z.min()
+        assert np.allclose(z, block.position[2] + 0.0245, atol=0.002)  # the palm on the top face
+        assert all(p.rotation()[2, 1] < -0.99 for p in poses)  # palm down (the model's tool y)
+    fingers = {tuple(np.round(p.rotation()[:2, 2], 1) + 0.0) for p in targets}
+    assert fingers == {(0.0, 1.0), (0.0, -1.0)}  # across the block, either way: both turns kept
+    b.set_state(task.initial)
