@@ -225,8 +225,8 @@ def pose_error(spec: ObjectSpec, pose: Pose, target: Pose) -> tuple[float, float
     return dp, float(min(quat_angle(quat_multiply(q, s), t) for s in _symmetries(spec)))
 
 
-def _match(costs_ok: np.ndarray) -> bool:
-    """Is there a perfect matching of slots (rows) to objects (cols)? (augmenting paths)"""
+def _matching_size(costs_ok: np.ndarray) -> int:
+    """How many slots (rows) a maximum matching to objects (cols) fills (augmenting paths)."""
     n_slots, n_obj = costs_ok.shape
     owner = [-1] * n_obj
 
@@ -239,40 +239,63 @@ def _match(costs_ok: np.ndarray) -> bool:
                     return True
         return False
 
-    return all(augment(r, [False] * n_obj) for r in range(n_slots))
+    return sum(augment(r, [False] * n_obj) for r in range(n_slots))
 
 
-def goal_satisfied(task: Task, state: WorldState, support: SupportConfig = SupportConfig()) -> tuple[bool, list[str]]:
-    """Does ``state`` meet the task's goal geometrically? Returns (ok, reasons for failure)."""
+@dataclass(frozen=True)
+class GoalGap:
+    """One part of a goal a state misses, and which bodies could mend it: at least ``needed``
+    of ``bodies`` must stand elsewhere (a pose or region goal: its one object; a structure:
+    ``needed`` unfilled slots of a type, and ``bodies`` the objects of that type in no slot).
+
+    Why the bodies: a refiner whose refined plan ends with the goal missed can back up to the
+    step that last moved them (:meth:`lamp_pddl.solve.refine.Refiner.refine`), rather than
+    resampling the last steps first; a body a plan never moves cannot be mended by that plan."""
+
+    reason: str
+    bodies: tuple[str, ...]
+    needed: int = 1
+
+
+def goal_gaps(task: Task, state: WorldState, support: SupportConfig = SupportConfig()) -> list[GoalGap]:
+    """What of the task's goal ``state`` misses geometrically (empty: the goal is met)."""
     goal, scene = task.goal, task.scene
     if goal is None:
-        return True, []
-    problems: list[str] = []
+        return []
+    gaps: list[GoalGap] = []
     held = {o for o in state.held.values() if o}
     if isinstance(goal, PoseGoal):
         for obj, target in goal.targets:
             dp, da = pose_error(scene.body(obj), state.poses[obj], target)
             if dp > goal.tolerance.position or da > goal.tolerance.angle:
-                problems.append(f"{obj} is {dp:.3f} m / {da:.3f} rad from its goal pose")
+                gaps.append(GoalGap(f"{obj} is {dp:.3f} m / {da:.3f} rad from its goal pose", (obj,)))
     elif isinstance(goal, StructureGoal):
         for typ in sorted({t for t, _ in goal.slots}):
             slots = [p for t, p in goal.world_slots() if t == typ]
             objs = [m for m in physical_objects(scene) if m.type == typ]
             ok = np.array([[all(e <= tol for e, tol in zip(pose_error(m, state.poses[m.name], s),
                                                             (goal.tolerance.position, goal.tolerance.angle)))
-                            for m in objs] for s in slots]).reshape(len(slots), len(objs))
-            if not _match(ok):
+                            for m in objs] for s in slots], dtype=bool).reshape(len(slots), len(objs))
+            unfilled = len(slots) - _matching_size(ok)
+            if unfilled:
                 filled = int(ok.any(axis=1).sum())
-                problems.append(f"structure: only {filled} of {len(slots)} {typ} slots can be filled")
+                gaps.append(GoalGap(f"structure: only {filled} of {len(slots)} {typ} slots can be filled",
+                                    tuple(m.name for m, used in zip(objs, ok.any(axis=0)) if not used), unfilled))
     else:
         others = [(f.spec, f.pose) for f in scene.fixed]
         for obj, body in goal.on:
             rest = others + [(scene.body(n), p) for n, p in state.poses.items() if n != obj and n not in held]
             verdict = check_support(scene.body(obj), state.poses[obj], rest, support)
             if obj in held or body not in verdict.supporters:
-                problems.append(f"{obj} is not resting on {body} ({verdict.reason})")
+                gaps.append(GoalGap(f"{obj} is not resting on {body} ({verdict.reason})", (obj,)))
         for obj, region, size in goal.inside:
             local = region.inverse().transform_points(np.array(state.poses[obj].position)[None])[0]
             if obj in held or np.any(np.abs(local) > 0.5 * np.array(size)):
-                problems.append(f"{obj} is not inside its goal region")
-    return not problems, problems
+                gaps.append(GoalGap(f"{obj} is not inside its goal region", (obj,)))
+    return gaps
+
+
+def goal_satisfied(task: Task, state: WorldState, support: SupportConfig = SupportConfig()) -> tuple[bool, list[str]]:
+    """Does ``state`` meet the task's goal geometrically? Returns (ok, reasons for failure)."""
+    gaps = goal_gaps(task, state, support)
+    return not gaps, [g.reason for g in gaps]

@@ -5,8 +5,8 @@ import pytest
 from lamp_pddl import Box, Cylinder, FixedObject, ObjectSpec, Pose, RobotSpec, Scene, WorldState
 from lamp_pddl.errors import InputError
 from lamp_pddl.shapes import Marker
-from lamp_pddl.task import (GoalTolerance, PoseGoal, RegionGoal, StructureGoal, Task, goal_satisfied, physical_objects,
-                            pose_error)
+from lamp_pddl.task import (GoalGap, GoalTolerance, PoseGoal, RegionGoal, StructureGoal, Task, goal_gaps, goal_satisfied,
+                            physical_objects, pose_error)
 
 PLANK = Box((0.117, 0.023, 0.0078))
 
@@ -46,6 +46,28 @@ def test_structure_goal_accepts_any_assignment_and_symmetric_turns():
     turned = Pose.from_xyz_rpy(0.5, 0.1, 0.0039, yaw=np.pi / 2)
     ok, why = goal_satisfied(task, _state(plank2=Pose((0.5, 0.0, 0.0039)), plank0=turned))
     assert not ok and "1 of 2" in why[0]
+
+
+def test_goal_gaps_name_the_bodies_in_no_slot_and_how_many_slots_stay_empty():
+    # a pi built mirrored: the second leg beside the first on the other side, the cross over
+    # both; the legs' "10 cm apart" holds, but two slots are empty and two planks fill none
+    on_end = (0.0, -np.sqrt(0.5), 0.0, np.sqrt(0.5))
+    slots = (("plank", Pose((0.0, 0.0, 0.0585), on_end)), ("plank", Pose((0.0, 0.1, 0.0585), on_end)),
+             ("plank", Pose((0.0, 0.05, 0.121))))
+    task = Task("pi", "keva", _scene(), _state(), StructureGoal(Pose((0.5, 0.0, 0.0)), slots))
+    mirrored = _state(plank0=Pose((0.5, 0.0, 0.0585), on_end), plank1=Pose((0.5, -0.1, 0.0585), on_end),
+                      plank2=Pose((0.5, -0.05, 0.121)))
+    assert goal_gaps(task, mirrored) == [GoalGap("structure: only 1 of 3 plank slots can be filled",
+                                                 ("plank1", "plank2"), 2)]
+    built = _state(plank0=Pose((0.5, 0.0, 0.0585), on_end), plank1=Pose((0.5, 0.1, 0.0585), on_end),
+                   plank2=Pose((0.5, 0.05, 0.121)))
+    assert goal_gaps(task, built) == [] and goal_satisfied(task, built) == (True, [])
+    # a pose goal: one gap per object away from its pose
+    poses = Task("p", "dinner", _scene(), _state(), PoseGoal((("can1", Pose((0.5, 0.3, 0.075))),
+                                                              ("plank0", Pose((0.3, -0.3, 0.0039))))))
+    assert goal_gaps(poses, _state()) == []
+    far = goal_gaps(poses, _state(can1=Pose((0.6, 0.3, 0.075)), plank0=Pose((0.3, 0.3, 0.0039))))
+    assert [(g.bodies, g.needed) for g in far] == [(("can1",), 1), (("plank0",), 1)]
 
 
 def test_region_goal_needs_support_on_the_named_body():

@@ -161,13 +161,20 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
 
     # ------------------------------------------------------------------ search
     def refine(self, plan: list, start: WorldState, deadline: float | None = None,
-               stall: float | None = None) -> list[Segment] | None:
+               stall: float | None = None, end_check=None) -> list[Segment] | None:
         """Segments (one per step) realising ``plan`` from ``start``, or None: at ``deadline``, or
         when ``stall`` seconds pass without the refinement reaching a step it had not reached.
 
         Why a stall limit rather than a time share per plan: a long plan that keeps advancing
         (a 16-can Cafe plan has 130 steps) would be cut off mid-way by a fixed share and its
-        successor would resample the same prefix; a plan stuck on one step is dropped as soon."""
+        successor would resample the same prefix; a plan stuck on one step is dropped as soon.
+
+        ``end_check(state)``, if given, judges the refined end: a list of
+        :class:`~lamp_pddl.task.GoalGap` (empty: accepted). A refined plan can hold every
+        learned relation of the goal and still miss it geometrically (a Keva pi's second leg
+        "beside the first" on the mirrored side, the cross then over both): the search backs up
+        to the step that last moved a body the gaps name (:func:`backjump_step`) and samples on
+        from there. A plan that cannot mend a gap (it never moves the bodies) fails at once."""
         self._deadline = deadline if deadline is not None else self.cfg.deadline
         self._stall, self._progress_at = stall, time.monotonic()
         furthest = self.furthest = 0
@@ -185,6 +192,9 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
         blocked = [0] * n
         budget = self.cfg.samples_per_plan_step * n
         later = self._needed_later(plan)
+        if n == 0 and end_check is not None and end_check(start):  # a replan from a state the model deems done
+            self.stats.fail("goal missed geometrically in the refined final state")
+            return None
         i = 0
         while i < n:
             if self._out_of_time() or budget <= 0:
@@ -250,6 +260,17 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
             if i > furthest:
                 furthest, self._progress_at = i, time.monotonic()
                 self.furthest = furthest
+            gaps = end_check(states[-1]) if i == n and end_check is not None else None
+            if gaps:
+                self.stats.fail("goal missed geometrically in the refined final state")
+                back = backjump_step(gaps, states)
+                if back is None:  # no sample of these steps can mend it
+                    return None
+                for j in range(back + 1, n):
+                    tries[j] = diverged[j] = blocked[j] = 0
+                del states[back + 1:], segments[back:]
+                self.stats.backtracks += 1
+                i = back
         return segments
 
     def _out_of_time(self) -> bool:
@@ -361,3 +382,32 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
             self.backend.set_state(state)
         self.stats.fail("no grasp pose reached")
         return None
+
+
+def backjump_step(gaps, states: list[WorldState]) -> int | None:
+    """The latest step worth sampling again when the refined end misses the goal: ``states[j]``
+    is the state before step ``j``, ``states[-1]`` the end. For each gap the steps after the
+    one that last moved its ``needed``-th latest-moved body cannot mend it (they leave those
+    bodies where they are), so the search goes back to the earliest such step over all gaps;
+    None when a gap names fewer moved bodies than it needs (this plan cannot mend it)."""
+    back = None
+    for gap in gaps:
+        moved = []
+        for body in gap.bodies:
+            last = next((j for j in range(len(states) - 2, -1, -1)
+                         if _moved(states[j].poses.get(body), states[j + 1].poses.get(body))), None)
+            if last is not None:
+                moved.append(last)
+        if len(moved) < gap.needed:
+            return None
+        step = sorted(moved, reverse=True)[gap.needed - 1]
+        back = step if back is None else min(back, step)
+    return back
+
+
+def _moved(before: Pose | None, after: Pose | None) -> bool:
+    if before is None or after is None:
+        return False
+    return (float(np.max(np.abs(np.subtract(before.position, after.position)))) > 1e-6
+            or float(np.max(np.abs(np.subtract(before.quaternion, after.quaternion)))) > 1e-6)
+

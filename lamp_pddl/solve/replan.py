@@ -48,7 +48,8 @@ class Replanning:
         besides them is not; without the learned resets a placement leaves its can "on the
         counter" in the model after it went to a table, and the plan never puts it back."""
         self.progress.phase = "refining"
-        segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall)
+        segments = ctx.refiner.refine(plan, start, deadline=ctx.deadline, stall=ctx.stall,
+                                      end_check=self._end_check(ctx))
         reorder = getattr(ctx.refiner, "reorder", None)  # a refiner of its own need not offer orders
         if reorder is not None:
             ctx.refiner.reorder = None
@@ -123,6 +124,19 @@ class Replanning:
         except PlannerTimeout:
             return None
 
+    def _end_check(self, ctx: "_Context"):
+        """The refiner's check of a refined end (:meth:`Refiner.refine`), or None without a
+        geometric goal: where the abstraction holds the goal, what the goal still misses
+        geometrically. Where it does not, nothing: the replan below continues from there."""
+        if ctx.goal_gaps is None:
+            return None
+
+        def check(state):
+            _, now = self._abstraction(ctx, state)
+            return ctx.goal_gaps(state) if ctx.problem.goal <= now.init else []
+
+        return check
+
     @staticmethod
     def _abstraction(ctx: "_Context", state):
         """``(domain, problem)`` whose initial state is the learned abstraction of ``state``."""
@@ -169,6 +183,9 @@ class _Context:
     """Ground steps refinement showed cannot follow their predecessor (:mod:`lamp_pddl.solve.blocked`)."""
     dead_start: tuple | None = None
     """(state, step) of the last refinement that failed at its first step (see :meth:`Replanning._refine`)."""
+    goal_gaps: Any = None
+    """``state -> list of GoalGap``: what the task's goal misses geometrically in a state
+    (:func:`lamp_pddl.task.goal_gaps`), or None when the task has no goal to check."""
     failed_at: int | None = None
     """The furthest step of the top-level plan whose refinement just failed on its own (see
     :meth:`Replanning._refine`)."""

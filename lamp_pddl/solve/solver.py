@@ -40,7 +40,7 @@ from lamp_pddl.solve.reduce import reduce_plan
 from lamp_pddl.solve.relaxation import Reachability, next_step, relax, relaxation_order, unblocking_step
 from lamp_pddl.solve.repair import with_resets, without_learned_resets
 from lamp_pddl.solve.results import SolveResult
-from lamp_pddl.task import physical_objects
+from lamp_pddl.task import goal_gaps, physical_objects
 
 
 @dataclass(frozen=True)
@@ -119,6 +119,8 @@ class Solver(Replanning):
         refiner = Refiner(backend, view, RefineConfig(**{**cfg.refine.__dict__, "deadline": deadline,
                                                           "seed": cfg.seed}), goal_poses=goal_poses(task))
         self.progress.result, self.progress.refiner = result, refiner
+        # the validator's own goal check, so a refined end it would refuse is searched on
+        gaps = _goal_gaps(task)
         pending = relaxation_order(self.model, domain)  # consumed by next_step
         support = self.model.relation_support()
         learned_resets = any(op.resets for op in domain.operators)
@@ -196,7 +198,7 @@ class Solver(Replanning):
                     share = (deadline - t) * min(cfg.max_plan_share, max(1.0 / max(1, cfg.k - result.plans_tried + 1),
                                                                         cfg.min_plan_share))
                     ctx = _Context(view, planning_domain, problem, refiner, deadline, backend, share, learned_resets,
-                                   blocked=list(blocking))
+                                   blocked=list(blocking), goal_gaps=gaps)
                     done = self._refine(ctx, plan, task.initial, [], [], 0, result)
                     if done is None and ctx.failed_at is not None and time.monotonic() <= deadline:
                         failed.record(steps_pddl, ctx.failed_at)
@@ -269,3 +271,15 @@ def _rebind(problem, domain):
     from lamp_pddl.pddl.structs import Problem
 
     return Problem(problem.name, domain, problem.objects, problem.init, problem.goal)
+
+
+def _goal_gaps(task):
+    """``state -> goal gaps`` by the validator's own goal check (its support settings), so a
+    refined end the validation would refuse is searched on; None without a goal."""
+    from lamp_pddl.validate import ValidationConfig
+
+    if task.goal is None:
+        return None
+    support = ValidationConfig().support
+    return lambda state: goal_gaps(task, state, support)
+

@@ -98,7 +98,7 @@ def test_the_solver_refines_an_offered_order_from_its_state(stonehenge, realised
         def __init__(self):
             self.stats, self.reorder = RefineStats(), None
 
-        def refine(self, steps, start, deadline=None, stall=None):
+        def refine(self, steps, start, deadline=None, stall=None, end_check=None):
             seen.append([s.pddl() for s in steps])
             if len(seen) == 1:
                 self.reorder = (0, order, [], start)

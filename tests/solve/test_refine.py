@@ -182,3 +182,61 @@ def test_a_hand_that_left_a_body_the_plan_still_needs_at_it_is_reported_as_a_sid
     finally:
         view_type.abstract = plain
     b.set_state(task.initial)
+
+
+def _at(**xs):
+    return WorldState({n: Pose((x, 0.0, 0.0)) for n, x in xs.items()}, (), {})
+
+
+def test_the_search_backs_up_to_the_step_that_last_moved_a_body_the_goal_gap_names():
+    from lamp_pddl.solve.refine import backjump_step
+    from lamp_pddl.task import GoalGap
+
+    # states before steps 0..4 and the end: a moves in step 1, b in steps 0 and 3, c never
+    states = [_at(a=0, b=0, c=0), _at(a=0, b=1, c=0), _at(a=1, b=1, c=0), _at(a=1, b=1, c=0),
+              _at(a=1, b=2, c=0), _at(a=1, b=2, c=0)]
+    assert backjump_step([GoalGap("a off", ("a",))], states) == 1
+    assert backjump_step([GoalGap("b off", ("b",))], states) == 3
+    # either of a and b could fill the one empty slot: back to the later; both needed: the earlier
+    assert backjump_step([GoalGap("1 empty", ("a", "b"), 1)], states) == 3
+    assert backjump_step([GoalGap("2 empty", ("a", "b"), 2)], states) == 1
+    assert backjump_step([GoalGap("a off", ("a",)), GoalGap("b off", ("b",))], states) == 1
+    # this plan never moves c: no sample of its steps mends that gap
+    assert backjump_step([GoalGap("c off", ("c",))], states) is None
+    assert backjump_step([GoalGap("2 empty", ("a", "c"), 2)], states) is None
+
+
+def test_a_refined_end_that_misses_the_goal_geometrically_is_sampled_again_from_the_placement(setup):
+    # the first refined end has can1 "off its goal": the search goes back to the placement
+    # (the step that last moved can1), not to the retreat, and the next end is accepted
+    from lamp_pddl.task import GoalGap
+
+    _, task, plan = setup
+    b, view = setup[0].backend, setup[0].view
+    ends = []
+
+    def end_check(state):
+        ends.append(state)
+        return [GoalGap("can1 off its goal", ("can1",))] if len(ends) == 1 else []
+
+    refiner = Refiner(b, view)
+    segments = refiner.refine(plan, task.initial, end_check=end_check)
+    assert segments is not None and len(segments) == len(plan) and len(ends) == 2
+    assert refiner.stats.failures["goal missed geometrically in the refined final state"] == 1
+    assert refiner.stats.backtracks == 1
+    first, second = (np.array(e.poses["can1"].position) for e in ends)
+    assert np.linalg.norm(first - second) > 1e-4  # placed elsewhere
+    assert segments[-1].states[-1] is ends[1]
+    # one more sample each for the placement, the release and the retreat than a plain refinement
+    plain = Refiner(b, view)
+    assert plain.refine(plan, task.initial) is not None
+    assert refiner.stats.samples == plain.stats.samples + 3
+
+    # a gap naming a body the plan never moves ends the refinement at once
+    stuck = Refiner(b, view)
+    assert stuck.refine(plan, task.initial, end_check=lambda s: [GoalGap("can2 off", ("can2",))]) is None
+    assert stuck.stats.samples == plain.stats.samples
+    # a replan from a state the model deems done has no steps: its end is the start
+    assert stuck.refine([], task.initial, end_check=lambda s: [GoalGap("can1 off", ("can1",))]) is None
+    assert stuck.refine([], task.initial, end_check=lambda s: []) == []
+    b.set_state(task.initial)

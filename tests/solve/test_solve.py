@@ -208,7 +208,7 @@ def test_a_refined_plan_whose_end_misses_the_goal_is_replanned_from_there(model_
         def __init__(self):
             self.stats = RefineStats()
 
-        def refine(self, plan, start, deadline=None, stall=None):
+        def refine(self, plan, start, deadline=None, stall=None, end_check=None):
             return [Segment([start], [links]) for _ in plan]
 
     asked = []
@@ -291,7 +291,7 @@ def test_a_replan_whose_first_step_no_sample_realises_is_planned_again_without_i
         def __init__(self):
             self.stats, self.calls = RefineStats(), []
 
-        def refine(self, plan, start, deadline=None, stall=None):
+        def refine(self, plan, start, deadline=None, stall=None, end_check=None):
             self.calls.append([s.operator.name for s in plan])
             self.divergence, self.first_failed = None, False
             if len(self.calls) == 1:  # the first plan diverges at once: replan from the start
