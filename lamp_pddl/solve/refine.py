@@ -192,11 +192,22 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
         blocked = [0] * n
         budget = self.cfg.samples_per_plan_step * n
         later = self._needed_later(plan)
-        if n == 0 and end_check is not None and end_check(start):  # a replan from a state the model deems done
-            self.stats.fail("goal missed geometrically in the refined final state")
-            return None
         i = 0
-        while i < n:
+        while True:
+            if i == n:  # the end (a replan from a state the model deems done starts there)
+                gaps = end_check(states[-1]) if end_check is not None else None
+                if not gaps:
+                    return segments
+                self.stats.fail("goal missed geometrically in the refined final state")
+                back = backjump_step(gaps, states)
+                if back is None:  # no sample of these steps can mend it
+                    return None
+                for j in range(back + 1, n):
+                    tries[j] = diverged[j] = blocked[j] = 0
+                del states[back + 1:], segments[back:]
+                self.stats.backtracks += 1
+                i = back
+                continue
             if self._out_of_time() or budget <= 0:
                 return None
             budget -= 1
@@ -260,18 +271,6 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
             if i > furthest:
                 furthest, self._progress_at = i, time.monotonic()
                 self.furthest = furthest
-            gaps = end_check(states[-1]) if i == n and end_check is not None else None
-            if gaps:
-                self.stats.fail("goal missed geometrically in the refined final state")
-                back = backjump_step(gaps, states)
-                if back is None:  # no sample of these steps can mend it
-                    return None
-                for j in range(back + 1, n):
-                    tries[j] = diverged[j] = blocked[j] = 0
-                del states[back + 1:], segments[back:]
-                self.stats.backtracks += 1
-                i = back
-        return segments
 
     def _out_of_time(self) -> bool:
         deadline, now = getattr(self, "_deadline", self.cfg.deadline), time.monotonic()
@@ -410,4 +409,3 @@ def _moved(before: Pose | None, after: Pose | None) -> bool:
         return False
     return (float(np.max(np.abs(np.subtract(before.position, after.position)))) > 1e-6
             or float(np.max(np.abs(np.subtract(before.quaternion, after.quaternion)))) > 1e-6)
-

@@ -68,8 +68,7 @@ class Replanning:
             ctx.dead_start = (start, plan[0])
         if segments is not None:
             end = segments[-1].states[-1] if segments else start
-            _, now = self._abstraction(ctx, end)
-            if ctx.problem.goal <= now.init:
+            if ctx.problem.goal <= self._abstract_init(ctx, end):
                 return prefix_plan + list(plan), prefix_segments + segments
             ctx.refiner.stats.fail("goal false in the refined final state")
             div = (sum(len(x.states) for x in segments), segments, end)
@@ -87,7 +86,7 @@ class Replanning:
                 result.repairs[step.name] = result.repairs.get(step.name, frozenset()) | new
                 ctx.domain = with_resets(ctx.domain, {step.name: new})
         done_plan = prefix_plan + list(plan[:len(done_segments)])
-        _, now = self._abstraction(ctx, state)
+        now_init = self._abstract_init(ctx, state)
         result.replans += 1
         self.progress.phase = "replanning"
         # first steps that no sample realised from this state: the replans from here leave them
@@ -98,7 +97,7 @@ class Replanning:
             while True:
                 domain = ctx.domain
                 tried: set[tuple[str, ...]] = set()  # per domain: a repair changes what a plan predicts
-                here = _rebind_init(ctx.problem, domain, now.init)
+                here = _rebind_init(ctx.problem, domain, now_init)
                 stream = self._replans(ctx, *block_steps(domain, here, ctx.blocked + dead), result)
                 if stream is None:
                     continue  # the learner's resets are out: plan again without them
@@ -133,9 +132,16 @@ class Replanning:
 
         def check(state):
             _, now = self._abstraction(ctx, state)
+            ctx.end_abstraction = (state, now.init)  # the end's, for _refine's goal check after it
             return ctx.goal_gaps(state) if ctx.problem.goal <= now.init else []
 
         return check
+
+    def _abstract_init(self, ctx: "_Context", state) -> frozenset:
+        """The learned abstraction of ``state``; a refined end's is the one its end check made."""
+        if ctx.end_abstraction is not None and ctx.end_abstraction[0] is state:
+            return ctx.end_abstraction[1]
+        return self._abstraction(ctx, state)[1].init
 
     @staticmethod
     def _abstraction(ctx: "_Context", state):
@@ -186,6 +192,8 @@ class _Context:
     goal_gaps: Any = None
     """``state -> list of GoalGap``: what the task's goal misses geometrically in a state
     (:func:`lamp_pddl.task.goal_gaps`), or None when the task has no goal to check."""
+    end_abstraction: tuple | None = None
+    """(state, its abstraction) of the last refined end the end check abstracted."""
     failed_at: int | None = None
     """The furthest step of the top-level plan whose refinement just failed on its own (see
     :meth:`Replanning._refine`)."""

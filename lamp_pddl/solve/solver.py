@@ -282,4 +282,3 @@ def _goal_gaps(task):
         return None
     support = ValidationConfig().support
     return lambda state: goal_gaps(task, state, support)
-
