@@ -5,7 +5,8 @@ For each plan step (paper App. F, STAMP-style):
 * an added gripper relation that **changes the grasp channel** (or an added / deleted
   ``holding`` relation) is a grasp or a release: the backend attaches or releases (a release
   must be supported); a grasp from where the gripper is not at a grasp pose first moves it to
-  one sampled from the pair's holding regions;
+  one sampled from the pair's holding regions, one keeping what later steps need of the hand's
+  relation to the body first (:mod:`lamp_pddl.solve.grasps`);
 * otherwise an added **region relation** between a body the robot moves (the gripper, or the
   object it holds) and a body that stays put is the target: relative poses are sampled from
   the region's mixture, composed with the reference body's current pose (keeping the grasp
@@ -40,13 +41,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lamp_pddl.errors import BackendError, GraspError
+from lamp_pddl.errors import BackendError
 from lamp_pddl.geometry import Pose
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.abstraction import TaskView
 from lamp_pddl.solve.acceptance import StepAcceptance
 from lamp_pddl.solve.crowding import CrowdedPicks
 from lamp_pddl.solve.goalposes import GoalPoses
+from lamp_pddl.solve.grasps import Grasping
 from lamp_pddl.solve.motions import Motions, Segment
 from lamp_pddl.solve.parking import COLLIDED, ParkingCheck
 from lamp_pddl.solve.predict import EffectPredictor
@@ -115,7 +117,7 @@ class RefineStats:
         self.failures[why] = self.failures.get(why, 0) + 1
 
 
-class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, RegraspReach, SideEffects,
+class Refiner(StepAcceptance, TargetSampler, GoalPoses, Grasping, Motions, MobileReach, RegraspReach, SideEffects,
               EffectPredictor, CrowdedPicks, ParkingCheck):
     def __init__(self, backend, view: TaskView, cfg: RefineConfig = RefineConfig(),
                  goal_poses: dict[str, Pose] | None = None):
@@ -307,10 +309,11 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
             # an approach to the can that leaves the hand "at the table" spares the grasp after
             # it, which needs that, a replan (Cafe: every sample of one approach lost it)
             prefer = keep if kind == "move" else set()
+            grasp_keep = keep if kind == "grasp" else set()  # the hand's relation to what it grasps
             if kind != "drive":
                 keep = set()
             if kind == "grasp":
-                seg = self._grasp(step, state, target)
+                seg = self._grasp(step, state, target, grasp_keep)
                 if seg is None:
                     return None
             elif kind == "release":
@@ -353,34 +356,6 @@ class Refiner(StepAcceptance, TargetSampler, GoalPoses, Motions, MobileReach, Re
             self.stats.fail("abstraction after the step misses its effects")
             return None
         return seg
-
-    def _grasp(self, step, state: WorldState, obj: str) -> Segment | None:
-        """Attach ``obj``, first moving to a learned grasp pose if the gripper is not at one.
-
-        Demonstrators grasp from poses no approach region covers (a plank picked up in one of
-        many ways, none frequent enough to be a region): such a grasp is an action that adds
-        only ``holding``, and the plan has no step that reaches the grasp. The grasp poses the
-        demos held the object in are the pair's holding regions, so the gripper moves to one.
-        """
-        try:
-            self.backend.grasp(self.gripper, obj)
-            return self._snapshot()
-        except GraspError:
-            pass
-        for pose in self._grasp_targets(step, obj, state):
-            if self._out_of_time():
-                return None
-            seg = self._move(pose)
-            if seg is not None:
-                try:
-                    self.backend.grasp(self.gripper, obj)
-                    end = self._snapshot()
-                    return Segment(seg.states + end.states, seg.links + end.links)
-                except GraspError as exc:
-                    self.stats.fail(type(exc).__name__)
-            self.backend.set_state(state)
-        self.stats.fail("no grasp pose reached")
-        return None
 
 
 def backjump_step(gaps, states: list[WorldState]) -> int | None:

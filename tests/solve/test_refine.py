@@ -43,6 +43,31 @@ def test_a_grasp_from_afar_first_moves_the_gripper_to_a_learned_holding_pose(set
     refiner.backend.set_state(task.initial)
 
 
+def test_a_grasp_that_must_keep_the_hand_in_no_grasp_region_grasps_off_the_learned_grasp_poses(setup):
+    # a learned grasp that adds only "holding" keeps the hand's none relation to the body, and
+    # later steps rely on it (a learned Keva leg placement needs the plank held in no grasp
+    # region); every holding-region sample would end in the region, so the grasp slides off it
+    refiner, task, plan = setup
+    state = task.initial
+    g = refiner.gripper
+    keep = {("gripper_can_0", (g, "can1"))}
+    assert keep <= refiner.view.abstract(state, refiner._links(state))  # the hand starts far off
+    refiner.backend.set_state(state)
+    seg = refiner._grasp(plan[1], state, "can1", keep | {("table_can_1", ("can1", "table1"))})
+    assert seg is not None and seg.states[-1].held[g] == "can1"
+    atoms = refiner.view.abstract(seg.states[-1], seg.links[-1])
+    assert keep <= atoms and ("gripper_can_2", (g, "can1")) not in atoms
+    # the tool point slid across the can's top, not off it
+    tool = task.initial.poses["can1"].inverse() @ seg.links[-1][g]
+    assert 0.002 < np.hypot(*tool.position[:2]) < 0.0325 and abs(tool.position[2] - 0.06) < 0.003
+    # a kept relation the holding-region samples give needs no displaced grasp
+    refiner.backend.set_state(state)
+    samples = refiner._grasp_targets(plan[1], "can1", state)
+    keeping, others = refiner._keeping_grasps(samples, state, "can1", {("gripper_can_2", (g, "can1"))})
+    assert keeping == samples and others == []
+    refiner.backend.set_state(task.initial)
+
+
 def test_an_arm_move_out_of_reach_drives_the_base_first(tmp_path, object_in_hand):
     # a learned placement need not say where the base must stand (no demo-supported region of
     # the base at every surface); the refiner then drives the base to where whole-body IK puts
