@@ -8,7 +8,7 @@ it returns a :class:`SolveResult` whose ``status`` is ``solved``, ``unsolvable``
 
 **Predicate-abstraction relaxation** (paper App. F, :mod:`lamp_pddl.solve.relaxation`): when the
 learned model admits no plan (or none within ``plan_share`` of the remaining time, while a
-relaxation step remains), precondition atoms are dropped -- the free relations first, then
+relaxation step remains; ``unrelaxed_share`` before the first step), precondition atoms are dropped -- the free relations first, then
 predicate by predicate, least supported by the demonstrations first -- and the relaxed model is
 planned again; refinement rejects what is geometrically infeasible.
 
@@ -53,6 +53,15 @@ class SolveConfig:
     """While a relaxation step remains, the planner gets this share of the remaining time to
     find a first plan; none by then counts as no plan, and the model is relaxed further (a
     learned model's dead ends can keep Fast Downward searching for the whole timeout)."""
+    unrelaxed_share: float = 0.05
+    """The same share for the model as learned (no relaxation step taken yet), with and without
+    the learner's resets. Its free relations were calibrated on demos with few objects, and
+    where they block the goal even without deletes no planner is asked (Cafe, Dinner:
+    :class:`~lamp_pddl.solve.relaxation.Reachability`); where they do not, Fast Downward proves
+    the problem unsolvable or sits on a plateau: 6-14 s on a learned Keva pi of 3 planks, and
+    on 9 planks or a learned Jenga tower of 6 blocks 30 s with the resets and 22 s without, both
+    in vain, before the relaxed model planned in 3-5 s. Where the model as learned has a plan
+    it comes quickly (Packing: solves of 1.1 s median)."""
     max_replans: int = 24
     replan_k: int = 3
     replan_share: float = 0.1
@@ -150,8 +159,8 @@ class Solver(Replanning):
                 continue
             if relaxable:
                 # a relaxation step remains: a first plan within a share of the time, or relax
-                first, late = self._first_plan(*search, max(1.0, (deadline - time.monotonic()) * cfg.plan_share),
-                                               times)
+                first_share = cfg.plan_share if dropped else cfg.unrelaxed_share
+                first, late = self._first_plan(*search, max(1.0, (deadline - time.monotonic()) * first_share), times)
                 if first is not None and blocking:
                     first = unblocked(first, planning_domain)
                 if first is not None:
@@ -160,8 +169,10 @@ class Solver(Replanning):
                     result.detail = late or result.detail
                     if time.monotonic() > deadline:
                         return self._end(result, "timeout", dropped, t0, refiner)
-                    if late and learned_resets and not result.learned_resets_dropped:
-                        result.learned_resets_dropped = True  # the cheaper simplification first
+                    if late and dropped and learned_resets and not result.learned_resets_dropped:
+                        # the cheaper simplification first; but the model as learned, out of its
+                        # short share, is relaxed (it is rarely the one with a plan)
+                        result.learned_resets_dropped = True
                         continue
                     dropped += next_step(pending, dropped)
                     steps += 1
