@@ -61,7 +61,9 @@ class SolveConfig:
     the problem unsolvable or sits on a plateau: 6-14 s on a learned Keva pi of 3 planks, and
     on 9 planks or a learned Jenga tower of 6 blocks 30 s with the resets and 22 s without, both
     in vain, before the relaxed model planned in 3-5 s. Where the model as learned has a plan
-    it comes quickly (Packing: solves of 1.1 s median)."""
+    it comes quickly (Packing: solves of 1.1 s median). A hand-written expert model gets
+    ``plan_share``: its relations are written to be planned with (the expert Keva model's first
+    plan for 30 planks takes Fast Downward 4 s)."""
     max_replans: int = 24
     replan_k: int = 3
     replan_share: float = 0.1
@@ -159,7 +161,7 @@ class Solver(Replanning):
                 continue
             if relaxable:
                 # a relaxation step remains: a first plan within a share of the time, or relax
-                first_share = cfg.plan_share if dropped else cfg.unrelaxed_share
+                first_share = cfg.unrelaxed_share if not dropped and not _expert(self.model) else cfg.plan_share
                 first, late = self._first_plan(*search, max(1.0, (deadline - time.monotonic()) * first_share), times)
                 if first is not None and blocking:
                     first = unblocked(first, planning_domain)
@@ -275,6 +277,11 @@ class Solver(Replanning):
         result.times["total"] = time.monotonic() - t0
         self.progress.phase = "done"
         return result
+
+
+def _expert(model) -> bool:
+    """Is ``model`` a hand-written expert model (planned as written)?"""
+    return "expert" in getattr(model, "config", {})
 
 
 def _rebind(problem, domain):

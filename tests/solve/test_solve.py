@@ -173,6 +173,12 @@ def test_the_model_as_learned_gets_a_short_first_share_and_is_then_relaxed_keepi
     assert t1 == pytest.approx(0.25 * 60, abs=0.5)  # a quarter of what is left once relaxed
     # late there too: the same level again without the learner's resets, before relaxing on
     assert not free2 and not resets2 and t2 == pytest.approx(t1, abs=0.5) and result.learned_resets_dropped
+    # a hand-written expert model is planned as written: its first plan gets the usual quarter
+    from lamp_pddl.expert import load_any_model
+
+    asked.clear()
+    Solver(load_any_model("expert:packing"), NeverInTime(), config=SolveConfig(timeout=60)).solve(PACKING.test_task(2, 1))
+    assert asked[0][0] == pytest.approx(0.25 * 60, abs=0.5)
 
 
 def test_a_replan_the_learned_resets_keep_from_coming_in_time_goes_on_without_them(tmp_path):
