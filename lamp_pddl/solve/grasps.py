@@ -12,10 +12,10 @@ replans (3-5 s of Fast Downward each) in that loop until its timeout.
 
 So candidate grasps are checked on the abstraction before any motion (the hand there, the body
 held, one classifier pass): those keeping the step's kept relations come first. When no region
-sample keeps them, samples displaced along the body (the tool point anywhere inside it, the
-hand's orientation kept) are drawn and those the classifiers put where the step must stay are
-tried: a grasp off the centre, as the demonstrators' rare grasps were. The others come last
-(the old behaviour: the divergence then replans from what the grasp gave).
+sample keeps them, copies of the samples slid sideways across the body (the hand's orientation
+and depth kept) are drawn and those the classifiers put where the step must stay are tried: a
+grasp off the centre, as the demonstrators' rare grasps were. The others come last (the old
+behaviour: the divergence then replans from what the grasp gave).
 
 Mixed into :class:`~lamp_pddl.solve.refine.Refiner` (uses ``backend``, ``view``, ``gripper``,
 ``cfg``, ``rng``, ``stats``, ``_links``, ``_move``, ``_snapshot``, ``_grasp_targets`` and
@@ -79,7 +79,7 @@ class Grasping:
                         ) -> tuple[list[Pose], list[Pose]]:
         """``(keeping, others)``: the grasp ``poses`` whose predicted abstraction (the hand
         there, ``obj`` held where it stands) has ``keep``, in order, then the others. If none
-        does, displaced copies of the poses that do are the keeping ones."""
+        does, the keeping ones are those of the poses' sideways copies (:meth:`_displaced`) that do."""
         keeps = self._grasps_keep(poses, state, obj, keep)
         keeping = [p for p, k in zip(poses, keeps) if k]
         others = [p for p, k in zip(poses, keeps) if not k]

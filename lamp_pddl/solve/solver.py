@@ -8,13 +8,24 @@ it returns a :class:`SolveResult` whose ``status`` is ``solved``, ``unsolvable``
 
 **Predicate-abstraction relaxation** (paper App. F, :mod:`lamp_pddl.solve.relaxation`): when the
 learned model admits no plan (or none within ``plan_share`` of the remaining time, while a
-relaxation step remains; ``unrelaxed_share`` before the first step), precondition atoms are dropped -- the free relations first, then
+relaxation step remains), precondition atoms are dropped -- the free relations first, then
 predicate by predicate, least supported by the demonstrations first -- and the relaxed model is
 planned again; refinement rejects what is geometrically infeasible.
 
 **Learned resets** (the learner's exclusions) are left out of planning for the rest of a solve
-when a replan or first plan finds nothing with them within its share of the remaining time
-(:func:`~lamp_pddl.solve.repair.without_learned_resets`; ``learned_resets_dropped``).
+when a replan or a relaxed model's first plan finds nothing with them within its share of the
+remaining time (:func:`~lamp_pddl.solve.repair.without_learned_resets`;
+``learned_resets_dropped``). The model as learned (no relaxation step taken), late, is relaxed
+with its resets kept instead: its free relations were calibrated on demos with few objects, and
+where they do not block the goal without deletes (the reachability check relaxes those without
+asking the planner) Fast Downward sits on a plateau. A learned Keva pi tower of 9 planks (200
+demos, seed 0) had no plan in 30 s, then none in 22 s without the resets, before the
+free-relaxed model planned in 4.5 s; relaxed with its resets kept it plans in 8.7 s. No solved
+learned Cafe or Dinner run of the committed rows dropped its resets. A cap of a twentieth of the
+time for that first plan (6 s) was tried (092e700) and taken out: the learned Dinner model,
+relaxed for reach-first, plans 8 objects as learned in about 6 s, and capped, 5 of the 6 runs of
+the 8-object tasks were relaxed further and took 31-37 s instead of 14-21 s
+(``docs/results/structures.md``).
 """
 from __future__ import annotations
 
@@ -53,17 +64,6 @@ class SolveConfig:
     """While a relaxation step remains, the planner gets this share of the remaining time to
     find a first plan; none by then counts as no plan, and the model is relaxed further (a
     learned model's dead ends can keep Fast Downward searching for the whole timeout)."""
-    unrelaxed_share: float = 0.05
-    """The same share for the model as learned (no relaxation step taken yet), with and without
-    the learner's resets. Its free relations were calibrated on demos with few objects, and
-    where they block the goal even without deletes no planner is asked (Cafe, Dinner:
-    :class:`~lamp_pddl.solve.relaxation.Reachability`); where they do not, Fast Downward proves
-    the problem unsolvable or sits on a plateau: 6-14 s on a learned Keva pi of 3 planks, and
-    on 9 planks or a learned Jenga tower of 6 blocks 30 s with the resets and 22 s without, both
-    in vain, before the relaxed model planned in 3-5 s. Where the model as learned has a plan
-    it comes quickly (Packing: solves of 1.1 s median). A hand-written expert model gets
-    ``plan_share``: its relations are written to be planned with (the expert Keva model's first
-    plan for 30 planks takes Fast Downward 4 s)."""
     max_replans: int = 24
     replan_k: int = 3
     replan_share: float = 0.1
@@ -161,8 +161,8 @@ class Solver(Replanning):
                 continue
             if relaxable:
                 # a relaxation step remains: a first plan within a share of the time, or relax
-                first_share = cfg.unrelaxed_share if not dropped and not _expert(self.model) else cfg.plan_share
-                first, late = self._first_plan(*search, max(1.0, (deadline - time.monotonic()) * first_share), times)
+                first, late = self._first_plan(*search, max(1.0, (deadline - time.monotonic()) * cfg.plan_share),
+                                               times)
                 if first is not None and blocking:
                     first = unblocked(first, planning_domain)
                 if first is not None:
@@ -172,8 +172,8 @@ class Solver(Replanning):
                     if time.monotonic() > deadline:
                         return self._end(result, "timeout", dropped, t0, refiner)
                     if late and dropped and learned_resets and not result.learned_resets_dropped:
-                        # the cheaper simplification first; but the model as learned, out of its
-                        # short share, is relaxed (it is rarely the one with a plan)
+                        # the cheaper simplification first; a late model as learned is
+                        # relaxed, its resets kept (see the module docstring)
                         result.learned_resets_dropped = True
                         continue
                     dropped += next_step(pending, dropped)
@@ -277,11 +277,6 @@ class Solver(Replanning):
         result.times["total"] = time.monotonic() - t0
         self.progress.phase = "done"
         return result
-
-
-def _expert(model) -> bool:
-    """Is ``model`` a hand-written expert model (planned as written)?"""
-    return "expert" in getattr(model, "config", {})
 
 
 def _rebind(problem, domain):

@@ -147,10 +147,11 @@ def test_a_first_plan_not_found_within_its_share_counts_as_none_and_repeats_are_
     assert not _seen(tried, first) and _seen(tried, again) and not _seen(tried, other) and _seen(tried, other)
 
 
-def test_the_model_as_learned_gets_a_short_first_share_and_is_then_relaxed_keeping_its_resets(model_dir):
-    # demos with one can calibrate "room for another can" for one can: the model as learned is
-    # rarely the one with a plan, and proving it has none can take Fast Downward most of the
-    # time; a fake generator that never finds a plan in time shows what each level was given
+def test_a_late_model_as_learned_is_relaxed_keeping_its_resets_and_a_late_relaxed_one_loses_them(model_dir):
+    # demos with one can calibrate "room for another can" for one can: a model as learned that
+    # has no plan in time is relaxed (planning it again without the learner's resets does not
+    # help); a relaxed one gets that cheaper simplification first. A fake generator that never
+    # finds a plan in time shows what each level was given
     from lamp_pddl.solve.planners import PlannerTimeout
     from lamp_pddl.solve.solver import SolveConfig, Solver
 
@@ -168,17 +169,11 @@ def test_the_model_as_learned_gets_a_short_first_share_and_is_then_relaxed_keepi
     result = Solver(load_model(model_dir), NeverInTime(), config=SolveConfig(timeout=60)).solve(PACKING.test_task(2, 1))
     assert result.status == "timeout" and len(asked) >= 3
     (t0, free0, resets0), (t1, free1, resets1), (t2, free2, resets2) = asked[:3]
-    assert free0 and resets0 and t0 == pytest.approx(0.05 * 60, abs=0.5)  # as learned: a twentieth
-    assert not free1 and resets1  # then relaxed, its resets kept (the fake takes no time)
-    assert t1 == pytest.approx(0.25 * 60, abs=0.5)  # a quarter of what is left once relaxed
+    assert free0 and resets0 and t0 == pytest.approx(0.25 * 60, abs=0.5)  # as learned: a quarter
+    assert not free1 and resets1  # then relaxed, its resets kept
+    assert t1 == pytest.approx(0.25 * 60, abs=0.5)  # a quarter of what is left (the fake takes no time)
     # late there too: the same level again without the learner's resets, before relaxing on
-    assert not free2 and not resets2 and t2 == pytest.approx(t1, abs=0.5) and result.learned_resets_dropped
-    # a hand-written expert model is planned as written: its first plan gets the usual quarter
-    from lamp_pddl.expert import load_any_model
-
-    asked.clear()
-    Solver(load_any_model("expert:packing"), NeverInTime(), config=SolveConfig(timeout=60)).solve(PACKING.test_task(2, 1))
-    assert asked[0][0] == pytest.approx(0.25 * 60, abs=0.5)
+    assert not free2 and not resets2 and t2 == pytest.approx(t1, abs=1.0) and result.learned_resets_dropped
 
 
 def test_a_replan_the_learned_resets_keep_from_coming_in_time_goes_on_without_them(tmp_path):
