@@ -102,13 +102,16 @@ class Grasping:
         shape = self.view.scene.body(obj).shape
         world = state.poses[obj]
         half = np.asarray(shape.half_extents, float)
-        depth = np.linspace(-1.0, 1.0, 21)[:, None] * float(np.linalg.norm(half))
-        out = []
-        for pose in poses:
-            local = world.inverse() @ pose  # the hand in the body's frame
-            approach = quat_to_matrix(np.asarray(local.quaternion))[:, 2]
-            for d in self.rng.uniform(-half, half, size=(DISPLACED_PER_SAMPLE, 3)):
-                p = np.asarray(local.position) + d - np.dot(d, approach) * approach
-                if shape.contains(p + depth * approach).any():
-                    out.append(world @ Pose(tuple(p), local.quaternion))
-        return out
+        local = [world.inverse() @ pose for pose in poses]  # the hand in the body's frame
+        if not local:
+            return []
+        pos = np.array([p.position for p in local])  # (P, 3)
+        approach = quat_to_matrix(np.array([p.quaternion for p in local]))[:, :, 2]  # (P, 3)
+        d = self.rng.uniform(-half, half, size=(len(local), DISPLACED_PER_SAMPLE, 3))
+        d -= np.einsum("pkj,pj->pk", d, approach)[..., None] * approach[:, None, :]  # sideways only
+        slid = pos[:, None, :] + d  # (P, K, 3)
+        depth = np.linspace(-1.0, 1.0, 21) * float(np.linalg.norm(half))
+        line = slid[:, :, None, :] + depth[None, None, :, None] * approach[:, None, None, :]
+        meets = shape.contains(line.reshape(-1, 3)).reshape(line.shape[:3]).any(axis=2)  # (P, K)
+        return [world @ Pose(tuple(slid[i, k]), local[i].quaternion)
+                for i, k in zip(*np.nonzero(meets))]
