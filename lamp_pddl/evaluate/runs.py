@@ -206,9 +206,21 @@ def _model_record(models: Path, n: int, seed: int) -> dict[str, Any] | None:
     if rec.get("schema") != MODEL_SCHEMA:
         raise InputError("schema", f"is {rec.get('schema')!r}, expected {MODEL_SCHEMA!r}",
                          "delete the file; the model is learned again", str(path))
-    if rec.get("error") is None and not (models / f"n{n}_s{seed}" / "model.json").is_file():
+    from lamp_pddl.learn.model import MODEL_SCHEMA as LEARNED_SCHEMA
+
+    model = models / f"n{n}_s{seed}" / "model.json"
+    if rec.get("error") is None and not model.is_file():
         return None
+    if rec.get("error") is None and _learned_schema(model) != LEARNED_SCHEMA:
+        return None  # learned by a lamp_pddl whose models this one refuses: learned again
     return rec
+
+
+def _learned_schema(path: Path) -> Any:
+    try:
+        return json.loads(path.read_text()).get("schema")
+    except (OSError, ValueError, AttributeError):
+        return None
 
 
 def solve_one(cfg: EvalConfig, out: str, model: str, n: int | None, seed: int, task_name: str,

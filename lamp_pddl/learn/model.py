@@ -31,7 +31,9 @@ from lamp_pddl.learn.regions import Region
 from lamp_pddl.learn.relations import PairVocabulary, Vocabulary, empty_name, free_name, holding_name, relation_name
 from lamp_pddl.learn.samples import pair_tables
 
-MODEL_SCHEMA = "lamp_pddl.model/1"
+MODEL_SCHEMA = "lamp_pddl.model/2"
+"""/2: a movable box's relative poses are folded keeping the world vertical (relposes); the regions
+of a /1 model are in other frames, so it is refused, not misread."""
 _REGION_ARRAYS = ("weights", "means", "covariances", "centroid", "samples")
 
 

@@ -35,7 +35,7 @@ import numpy as np
 
 from lamp_pddl.geometry import relative_arrays
 from lamp_pddl.learn.objects import STATIC, LearnerObject
-from lamp_pddl.learn.relposes import fold_primary, grasp_channel
+from lamp_pddl.learn.relposes import fold_primary, grasp_channel, vertical_in_frame
 from lamp_pddl.learn.regions import Region
 from lamp_pddl.learn.samples import PairTable, demo_pair_features, nearest_static_mask, reference_group
 
@@ -211,7 +211,8 @@ class Vocabulary:
             if not occupied:
                 continue
             rel, q = relative_arrays(poses[:, [a], :3], poses[:, [a], 3:], poses[:, bs, :3], poses[:, bs, 3:])
-            rel, _ = fold_primary(self.objects[a], rel, q)
+            up = vertical_in_frame(poses[:, [a], 3:]) if self.objects[a].flip else None
+            rel, _ = fold_primary(self.objects[a], rel, q, up)
             clear = np.array([2.0 * self.objects[b].radius for b in bs])
             for k in occupied:
                 r = pv.regions[k - 1]

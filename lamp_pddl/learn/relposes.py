@@ -110,28 +110,70 @@ def _reference_matrix(k: int) -> np.ndarray:
     return ref
 
 
-def _flip_fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def vertical_in_frame(quat: np.ndarray) -> np.ndarray:
+    """``(..., 3)`` the world vertical seen in the frames of ``(..., 4)`` world orientations
+    (the third row of each rotation matrix): what :func:`fold_primary` needs to keep "above"."""
+    return quat_to_matrix(quat)[..., 2, :]
+
+
+UP_REFERENCE = (0.2, 0.3, 0.93)
+"""Direction (in a box's frame) its canonical frames' view of the world vertical is nearest to:
+off every axis, so that of a box's equivalent frames one sees the vertical nearest it, with no
+tie between frames that see it differently."""
+SAME_VERTICAL = 0.3
+"""Frames whose views of the world vertical differ by less than this (about 17 degrees) see it
+alike: a box lying flat, and its half turn about the vertical, within noise."""
+
+
+def _upright_frames(group: np.ndarray, up: np.ndarray | None, shape: tuple[int, ...]) -> np.ndarray:
+    """``(..., m)`` which equivalent frames of a flip-symmetric primary are its *upright* ones:
+    those that see the world vertical as the frame nearest :data:`UP_REFERENCE` sees it (a box
+    lying flat: the frame with its z up and the half turn of it about z; a plank on end: those
+    with its x up). They differ by turns about the vertical, a coset of the group, so a pose
+    unfolded in any of them folds back to the same features. With no ``up`` (a caller that does
+    not know the primary's orientation) every frame counts."""
+    if up is None:
+        return np.ones(shape + (len(group),), dtype=bool)
+    seen = np.einsum("mji,...j->...mi", group, np.broadcast_to(up, shape + (3,)))  # g^T up per frame
+    best = np.argmax(seen @ np.array(UP_REFERENCE), axis=-1)
+    first = np.take_along_axis(seen, best[..., None, None], axis=-2)
+    return np.linalg.norm(seen - first, axis=-1) < SAME_VERTICAL
+
+
+def _flip_fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray, up: np.ndarray | None
+                       ) -> tuple[np.ndarray, np.ndarray]:
     """The equivalent primary frame whose view of ``b`` is nearest a reference direction: at
     azimuth ``FOLD_REFERENCE`` about the axis (as without flips) and towards the axis' positive
-    side (``b`` above a box rather than below the same box turned over)."""
+    side (``b`` above a box rather than below the same box turned over).
+
+    With ``up`` (the world vertical in the primary's frame) only the frames that keep the world's
+    up are candidates (:func:`_upright_frames`): a plank lying on another and the other lying on
+    it are then two relations, where the free choice among all four frames turns the lower
+    plank over and folds "under" into "on". Only turns about the vertical are folded, which is
+    what a box lying on a table may show."""
     k = AXES[primary.symmetry_axis]
     i, j = (k + 1) % 3, (k + 2) % 3
     ref = np.zeros(3)
     ref[i], ref[j], ref[k] = 0.8 * np.cos(FOLD_REFERENCE), 0.8 * np.sin(FOLD_REFERENCE), 0.6
     group = symmetry_group(primary)  # (m, 3, 3); the frame turned by g sees b at g^T pos
     cand = np.einsum("mji,...j->...mi", group, pos)
-    best = np.argmax(cand @ ref, axis=-1)
+    score = np.where(_upright_frames(group, up, pos.shape[:-1]), cand @ ref, -np.inf)
+    best = np.argmax(score, axis=-1)
     g = group[best]
     q_g = matrix_to_quat(np.swapaxes(g, -1, -2))
     return np.take_along_axis(cand, best[..., None, None], axis=-2)[..., 0, :], quat_multiply(q_g, quat)
 
 
-def fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Turn relative poses about the primary's symmetry axis into a canonical sector."""
+def fold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray, up: np.ndarray | None = None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Turn relative poses about the primary's symmetry axis into a canonical sector.
+
+    ``up``: the world vertical in the primary's frame (:func:`vertical_in_frame`), used by the
+    flip fold of boxes; learning and classification always pass it."""
     if primary.symmetry_axis is None:
         return pos, quat
     if primary.flip and primary.symmetry_order:
-        return _flip_fold_primary(primary, pos, quat)
+        return _flip_fold_primary(primary, pos, quat, up)
     k = AXES[primary.symmetry_axis]
     i, j = (k + 1) % 3, (k + 2) % 3
     azimuth = np.arctan2(pos[..., j], pos[..., i])
@@ -179,13 +221,15 @@ def rotation_feature(secondary: LearnerObject, quat: np.ndarray) -> np.ndarray:
 
 def pair_features(primary: LearnerObject, secondary: LearnerObject, pa, qa, pb, qb) -> np.ndarray:
     """``(..., 3 + feature rotation dims)`` features of ``b`` relative to ``a`` (vectorised)."""
-    return relative_features(primary, secondary, *relative_arrays(pa, qa, pb, qb))
+    up = vertical_in_frame(np.asarray(qa, float)) if primary.flip else None
+    return relative_features(primary, secondary, *relative_arrays(pa, qa, pb, qb), up)
 
 
-def relative_features(primary: LearnerObject, secondary: LearnerObject, pos: np.ndarray, quat: np.ndarray
-                      ) -> np.ndarray:
-    """Features of relative poses already computed (``inv(T_a) * T_b`` positions and quaternions)."""
-    pos, quat = fold_primary(primary, pos, quat)
+def relative_features(primary: LearnerObject, secondary: LearnerObject, pos: np.ndarray, quat: np.ndarray,
+                      up: np.ndarray | None = None) -> np.ndarray:
+    """Features of relative poses already computed (``inv(T_a) * T_b`` positions and quaternions;
+    ``up``: the world vertical in ``a``'s frames, see :func:`fold_primary`)."""
+    pos, quat = fold_primary(primary, pos, quat, up)
     return np.concatenate([pos, rotation_feature(secondary, quat)], axis=-1)
 
 
@@ -225,12 +269,22 @@ def column_rotations(rot: np.ndarray) -> np.ndarray:
     return np.stack([c0, c1, cross3(c0, c1)], axis=-1)
 
 
-def unfold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray, rng: np.random.Generator
-                   ) -> tuple[np.ndarray, np.ndarray]:
-    """Undo :func:`fold_primary` by a random symmetric turn (every turn is equally valid)."""
+def unfold_primary(primary: LearnerObject, pos: np.ndarray, quat: np.ndarray, rng: np.random.Generator,
+                   up: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Undo :func:`fold_primary` by a random symmetric turn (every turn is equally valid).
+
+    ``up``: the world vertical in the frame of a flip-symmetric primary that stays where it is
+    (the poses are then placements relative to it): the turn is one of those that keep the
+    world's up, so "on the plank" stays on it. A primary that is itself placed needs none: each
+    turn puts it in the same place."""
     if primary.symmetry_axis is None:
         return pos, quat
     n = len(pos)
+    if primary.flip and primary.symmetry_order and up is not None:
+        group = symmetry_group(primary)
+        keep = _upright_frames(group, np.asarray(up, float), (n,))
+        g = group[np.argmax(np.where(keep, rng.random(keep.shape), -1.0), axis=1)]
+        return np.einsum("nij,nj->ni", g, pos), quat_multiply(matrix_to_quat(g), quat)
     if primary.flip and primary.symmetry_order:
         g = symmetry_group(primary)[rng.integers(0, 2 * primary.symmetry_order, n)]
         return np.einsum("nij,nj->ni", g, pos), quat_multiply(matrix_to_quat(g), quat)

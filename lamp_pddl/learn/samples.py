@@ -14,7 +14,7 @@ import numpy as np
 
 from lamp_pddl.learn.objects import STATIC, LearnerObject, held_matrix, trajectory_poses, type_order
 from lamp_pddl.learn.relposes import (RestConfig, grasp_channel, is_gripper, pair_is_learnable, relative_features,
-                                      rest_flags)
+                                      rest_flags, vertical_in_frame)
 from lamp_pddl.geometry import relative_arrays
 
 TypePair = tuple[str, str]
@@ -122,7 +122,8 @@ def demo_pair_features(objects, table: PairTable, poses: np.ndarray, held: np.nd
                        relative: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``(steps, pairs, d)`` features and ``(steps, pairs)`` channels of one demo for one table."""
     a, b = objects[table.pairs[0][0]], objects[table.pairs[0][1]]
-    feats = relative_features(a, b, *(relative if relative is not None else relative_poses(table, poses)))
+    up = vertical_in_frame(poses[:, [i for i, _ in table.pairs], 3:]) if a.flip else None
+    feats = relative_features(a, b, *(relative if relative is not None else relative_poses(table, poses)), up)
     if table.has_channel:
         ch = np.stack([grasp_channel(i, j, held) for i, j in table.pairs], axis=1)
     else:

@@ -31,7 +31,7 @@ import numpy as np
 from lamp_pddl.geometry import Pose
 from lamp_pddl.learn.objects import MOVABLE, STATIC
 from lamp_pddl.learn.relations import relation_name
-from lamp_pddl.learn.relposes import features_to_pose, unfold_primary
+from lamp_pddl.learn.relposes import features_to_pose, unfold_primary, vertical_in_frame
 
 
 @dataclass(frozen=True)
@@ -138,7 +138,8 @@ def _placeable(view, effects, binding, probe, world, state, links, region_of, rn
         oa, ob = view.objects[view.index(a)], view.objects[view.index(b)]
         region = region_of(e.predicate, oa.type, ob.type)
         pos, quat = features_to_pose(ob, region.sample(samples, rng), rng)
-        pos, quat = unfold_primary(oa, pos, quat, rng)
+        up = vertical_in_frame(np.array(world[a].quaternion)) if b == probe and oa.flip else None
+        pos, quat = unfold_primary(oa, pos, quat, rng, up)
         rels = [Pose.normalized(p, q) for p, q in zip(pos, quat)]
         # the moved body's world pose: static @ rel when it is the secondary, static @ rel^-1 when primary
         poses = [world[a] @ r for r in rels] if b == probe else [world[b] @ r.inverse() for r in rels]

@@ -68,7 +68,7 @@ class RoomRanking:
         ta_inv = world[a].inverse()
         occupied = np.array([(ta_inv @ world[o.name]).position for o in self.view.objects
                              if o.type == ob.type and o.name != b and o.name in world]).reshape(-1, 3)
-        probes = np.array([r.position for r in self._sample_relative(a, b, region, 192)])
+        probes = np.array([r.position for r in self._sample_relative(a, b, region, 192, frame=world[a])])
         centre = probes.mean(axis=0)
         probes = probes[np.argsort(-np.linalg.norm(probes[:, :2] - centre[:2], axis=1))]
         cands = np.array([r.position for r in rels]).reshape(-1, 3)

@@ -17,7 +17,7 @@ import numpy as np
 from lamp_pddl.geometry import Pose, matrix_to_quat, quat_angle
 from lamp_pddl.learn.objects import MOVABLE, ROBOT
 from lamp_pddl.learn.relations import relation_name
-from lamp_pddl.learn.relposes import features_to_pose, symmetry_group, unfold_primary
+from lamp_pddl.learn.relposes import features_to_pose, symmetry_group, unfold_primary, vertical_in_frame
 from lamp_pddl.scene import WorldState
 from lamp_pddl.solve.room import RoomRanking
 
@@ -111,11 +111,15 @@ class TargetSampler(RoomRanking):
             out += [q for q in poses if _upright(q)]
         return out
 
-    def _sample_relative(self, a: str, b: str, region, n: int, rng=None) -> list[Pose]:
+    def _sample_relative(self, a: str, b: str, region, n: int, rng=None, frame: Pose | None = None) -> list[Pose]:
+        """``b``'s poses relative to ``a`` drawn from ``region``; ``frame``: ``a``'s world pose when
+        ``a`` stays put and ``b`` is placed relative to it (a box's upright frames, see
+        :func:`~lamp_pddl.learn.relposes.unfold_primary`)."""
         rng = self.rng if rng is None else rng
         oa, ob = self.view.objects[self.view.index(a)], self.view.objects[self.view.index(b)]
         pos, quat = features_to_pose(ob, region.sample(n, rng), rng)
-        pos, quat = unfold_primary(oa, pos, quat, rng)
+        up = vertical_in_frame(np.array(frame.quaternion)) if frame is not None and oa.flip else None
+        pos, quat = unfold_primary(oa, pos, quat, rng, up)
         return [Pose.normalized(p, q) for p, q in zip(pos, quat)]
 
     def _region_targets(self, a: str, b: str, region, state: WorldState, held: str | None,
@@ -137,7 +141,7 @@ class TargetSampler(RoomRanking):
                                                              world, (b, held)), g)
         if held is not None and b == held and self._stays(a, held):
             grasp = g.inverse() @ world[held]
-            rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n), world)
+            rels = self._rank_by_room(a, b, region, self._sample_relative(a, b, region, 8 * n, frame=world[a]), world)
             poses = [world[a] @ rel for rel in rels]
             inside = self._overlapping(b, poses, world)
             first = self._goal_candidates(b, a, world) if goal_first else []

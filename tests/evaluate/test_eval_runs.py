@@ -12,7 +12,7 @@ from lamp_pddl.cli.main import main
 from lamp_pddl.dataset import Dataset
 from lamp_pddl.errors import InputError
 from lamp_pddl.evaluate.records import read_runs
-from lamp_pddl.evaluate.runs import EvalConfig, learn_one, sample_demos, solve_one
+from lamp_pddl.evaluate.runs import EvalConfig, _model_record, learn_one, sample_demos, solve_one
 from lamp_pddl.provenance import code_digest
 
 from eval_rows import row
@@ -69,6 +69,17 @@ def test_a_rerun_resumes_and_only_adds_what_is_missing(results):
     added = read_runs(out / "runs.jsonl")[4:]
     assert sorted((r["model"], r["task"]) for r in added) == [("expert", "pack1_layout1"), ("learned", "pack1_layout1")]
     assert (out / "runs.jsonl").read_bytes().startswith(before)
+
+
+def test_a_model_learned_under_an_older_model_schema_is_learned_again(results, tmp_path):
+    out, _ = results
+    models = tmp_path / "models"
+    shutil.copytree(out / "models", models)
+    assert _model_record(models, 20, 0)["error"] is None
+    path = models / "n20_s0" / "model.json"
+    model = json.loads(path.read_text())
+    path.write_text(json.dumps({**model, "schema": "lamp_pddl.model/1"}))  # regions folded another way
+    assert _model_record(models, 20, 0) is None
 
 
 def test_a_resume_with_another_timeout_is_refused(results, capsys):

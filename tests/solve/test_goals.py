@@ -89,10 +89,10 @@ def _stack_goal(tmp_path, tolerance=None):
 def test_a_relation_within_half_the_goals_tolerance_of_a_slot_describes_it(tmp_path):
     goal = _stack_goal(tmp_path)
     on = sorted(args for p, args in goal if p == "plank_plank_1")
-    # each plank on the one below (1 mm off its slot), both ways; not on the plank two below
-    # (8.8 mm where the slot is 15.6 mm: more than half the 1 cm tolerance)
-    pairs = [(f"plank{i}", f"plank{i + 1}") for i in range(1, 5)]
-    assert on == sorted(pairs + [(b, a) for a, b in pairs])
+    # each plank on the one below (1 mm off its slot): the upper one relative to the lower one
+    # only (the fold keeps the world vertical: the lower one is under the upper, no region);
+    # not on the plank two below (8.8 mm where the slot is 15.6 mm: more than half the 1 cm tolerance)
+    assert on == [(f"plank{i}", f"plank{i + 1}") for i in range(1, 5)]
     assert ("loc_plank_1", ("goal1", "plank1")) in goal
 
 

@@ -15,8 +15,9 @@
 ;   loc_plank_1      the plank stands at the goal marker (the structure's first slot, a leg)
 ;   loc_plank_2..6   a leg at another slot of the 0.1 m grid about the marker: the marker pi's other
 ;                    leg (2), the legs of the pi beside it on the marker's -y (3, 4) or +y side (5, 6)
-;   plank_plank_1    a leg and the cross plank on / under its end
+;   plank_plank_1    a leg and the cross plank on its top end
 ;   plank_plank_2    a leg on the middle of a cross plank, across it
+;   plank_plank_3    a leg on one end of a cross plank (a pi on a pi)
 ;   t1_t2_0          in none of the pair's regions (table_plank_0: off the table, higher up)
 ;   free_gripper_plank_k  region k of the hand has room for a plank (2 and 4: the hand is empty)
 ; A cross plank goes from the supply to its place in one motion (no "lift" step, so it cannot be
@@ -25,9 +26,9 @@
 ; into the neighbouring pi). A plank is "in the structure" once placed and let go (table_plank_2
 ; or table_plank_0, and gripper_plank_0); only such planks are references for the next one.
 ; Each placement says every relation the plank gets to planks already standing, so the order is
-; the planner's choice. A plank equals itself turned over, so "a leg and the cross on its end"
-; cannot tell a leg standing on a cross from one hanging under it: a leg placed on a cross also
-; deletes table_plank_2 (the refiner accepts it only where it does not stand on the table).
+; the planner's choice. A plank equals itself turned over, but the fold keeps the world vertical,
+; so a leg standing on a cross (plank_plank_3) and the cross on a leg (plank_plank_1) differ; a
+; leg placed on a cross also deletes table_plank_2 (it does not stand on the table).
 (define (domain keva_expert)
  (:requirements :strips :typing)
  (:types gripper table loc plank)
@@ -40,6 +41,7 @@
   (loc_plank_3 ?m - loc ?p - plank) (loc_plank_4 ?m - loc ?p - plank) (loc_plank_5 ?m - loc ?p - plank)
   (loc_plank_6 ?m - loc ?p - plank)
   (plank_plank_0 ?a - plank ?b - plank) (plank_plank_1 ?a - plank ?b - plank) (plank_plank_2 ?a - plank ?b - plank)
+  (plank_plank_3 ?a - plank ?b - plank)
   (free_gripper_plank_1 ?g - gripper) (free_gripper_plank_2 ?g - gripper) (free_gripper_plank_3 ?g - gripper)
   (free_gripper_plank_4 ?g - gripper))
 
@@ -169,7 +171,7 @@
   :parameters (?g - gripper ?p - plank ?t - table ?c - plank ?l - plank)
   :precondition (and (gripper_plank_4 ?g ?p) (table_plank_3 ?t ?p) (table_plank_0 ?t ?c) (gripper_plank_0 ?g ?c)
                      (plank_plank_1 ?l ?c) (plank_plank_0 ?p ?c))
-  :effect (and (table_plank_0 ?t ?p) (plank_plank_1 ?p ?c)
+  :effect (and (table_plank_0 ?t ?p) (plank_plank_3 ?p ?c)
                (not (table_plank_3 ?t ?p)) (not (table_plank_2 ?t ?p)) (not (plank_plank_0 ?p ?c))))
 
  ; ... or on the middle of a cross plank, across it (a pi on two pis), once both lower pis have

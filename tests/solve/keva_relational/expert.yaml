@@ -111,14 +111,20 @@ relations:
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.05
   plank_plank_1:
-    meaning: a leg and a flat plank across its top end, LEG_X from the flat one's centre (a pi's cross on its leg, or a leg on the cross below)
+    meaning: a leg and a flat plank across its top end, LEG_X from the flat one's centre (a pi's cross on its leg)
     position: {low: [0.0594, -0.003, 0.047], high: [0.0664, 0.003, 0.053]}
     sample: {low: [0.0629, -0.0005, 0.0495], high: [0.0634, 0.0005, 0.0505]}
     orientation: [0.0, 0.70710678, 0.0, 0.70710678]
     tolerance: 0.05
   plank_plank_2:
-    meaning: a leg standing on the middle of a flat plank, across it (a pi on the cross planks of two pis)
-    position: {low: [0.0594, -0.003, -0.003], high: [0.0664, 0.003, 0.003]}
-    sample: {low: [0.0629, -0.0005, -0.0005], high: [0.0634, 0.0005, 0.0005]}
+    meaning: a leg standing on the middle of a flat plank, across it (a pi on the cross planks of two pis; the flat one under the leg's lower end)
+    position: {low: [-0.0664, -0.003, -0.003], high: [-0.0594, 0.003, 0.003]}
+    sample: {low: [-0.0634, -0.0005, -0.0005], high: [-0.0629, 0.0005, 0.0005]}
     orientation: [0.5, 0.5, 0.5, 0.5]
+    tolerance: 0.05
+  plank_plank_3:
+    meaning: a leg standing on one end of a flat plank, LEG_X from its centre (a pi on a pi; the flat one under the leg's lower end)
+    position: {low: [-0.0664, -0.003, 0.047], high: [-0.0594, 0.003, 0.053]}
+    sample: {low: [-0.0634, -0.0005, 0.0495], high: [-0.0629, 0.0005, 0.0505]}
+    orientation: [0.0, 0.70710678, 0.0, 0.70710678]
     tolerance: 0.05
