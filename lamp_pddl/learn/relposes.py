@@ -16,7 +16,9 @@ Rotation features have no seam (no Euler angles, no rotation vector near pi):
 
 If ``a`` itself is symmetric about axis ``k`` (a can seen as the reference), the whole relative
 pose is turned about ``k`` until ``b`` lies at azimuth 0 (continuous), or into the first sector
-of ``2 pi / n`` (discrete): a ring of grasps around a can is then one compact cluster.
+of ``2 pi / n`` (discrete): a ring of grasps around a can is then one compact cluster. A movable
+box is also the same box turned over; its frame is chosen among those that see the world vertical
+alike (the turns about the vertical), so "on the plank" and "under it" stay two relations.
 
 Two more per-step facts travel with each feature: the **grasp channel** for gripper pairs
 (0 holds nothing, 1 holds ``b``, 2 holds another body; -1 when ``a`` is not a gripper) and a
