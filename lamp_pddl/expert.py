@@ -304,15 +304,16 @@ def _regions(rels: dict, objects: dict, path: Path) -> dict:
 
 def _free_pairs(regions: dict, objects: dict, domain=None) -> tuple:
     """Pairs with ``free_`` relations: those whose primary is a robot part or movable (as a
-    learned model's), and those of a goal marker whose ``free_`` relations ``domain`` declares
-    ("slot k of the marker is empty": a hand-written model may know a structure's slots, which
-    one-object demonstrations cannot teach)."""
+    learned model's), and those of a goal marker or a static body whose ``free_`` relations
+    ``domain`` declares ("slot k of the marker is empty", "the table's staging spot is empty": a
+    hand-written model may know a structure's slots, which one-object demonstrations cannot teach)."""
     from lamp_pddl.learn.objects import STATIC
 
     declared = set()
     for p in (domain.predicates if domain is not None else ()):
         m = _NAME.match(p.name)
-        if m and m.group(1) and objects.get(m.group(2)) is not None and objects[m.group(2)].marker:
+        primary = objects.get(m.group(2)) if m else None
+        if m and m.group(1) and primary is not None and (primary.marker or primary.role == STATIC):
             declared.add((m.group(2), m.group(3)))
     return tuple(t for t in sorted(regions) if objects[t[0]].role != STATIC or t in declared)
 

@@ -400,12 +400,19 @@ def test_jenga_expert_names_each_block_by_its_slot_and_knows_which_slots_are_emp
     assert {k for k in range(1, n + 1) if (f"free_loc_block_{k}", ("goal1",)) not in after} == occupied
 
 
-def test_a_free_relation_of_fixed_scenery_is_still_refused(tmp_path):
-    d = _copy(tmp_path)
+def test_a_free_relation_of_fixed_scenery_is_had_where_the_domain_declares_it(tmp_path):
+    # "region 1 of the box has room for a can", as the Jenga model's "the staging spot is empty":
+    # a hand-written model may know such a place; the learner's rule (no free relations of
+    # static bodies) holds for every pair a domain does not declare one of
+    assert ("box", "can") not in load_expert(_copy(tmp_path / "plain")).free_pairs
+    d = _copy(tmp_path / "declared")
     text = (d / "domain.pddl").read_text().replace("(free_gripper_can_1 ?g - gripper)",
                                                   "(free_box_can_1 ?b - box) (free_gripper_can_1 ?g - gripper)")
     (d / "domain.pddl").write_text(text)
-    with pytest.raises(InputError, match="free_box_can_1"):
+    assert ("box", "can") in load_expert(d).free_pairs
+    text = text.replace("(free_box_can_1 ?b - box)", "(free_box_can_9 ?b - box)")  # no such region
+    (d / "domain.pddl").write_text(text)
+    with pytest.raises(InputError, match="free_box_can_9"):
         load_expert(d)
 
 

@@ -1,5 +1,5 @@
 """Slots of the Jenga expert's structures with blocks on end: the arch, two arches side by side,
-two stacked, three in a row, and the arch on a tower (the stonehenge is not modelled, see below).
+two stacked, three in a row, the arch on a tower, and the stonehenge (six arches in a ring).
 
 The flat model (:func:`expert_model.model_slots`) knows the slots of the flat structures, relative
 to a marker lying flat. An arch structure's marker stands on end with its first leg, so its slots
@@ -19,12 +19,18 @@ to the marker with the base's heading along a marker axis (:func:`base_rotation`
 ``base_loc_k`` relation; which one the arm can use, where the table and the other blocks allow, is
 refinement's to find.
 
-Why no stonehenge: its legs' wide faces look along the ring, 3.5 cm from the next arch's legs at
-the ring's corners, where the hand does not fit once both stand; the demonstrator stands such a
-leg at a staging spot and takes it again by its top end, which this model does not have. With
-the stonehenge's places added (31 new places, 16 base relations, 64 placements) a solve timed
-out at 300 s: its first plans took the supply's inner rows before the rows between them and the
-base, and their side grasps found no room (16,601 IK failures).
+The stonehenge's legs (:data:`TOP`) are put another way: their wide faces look along the ring,
+3.5 cm from the next arch's legs at the ring's corners, where the hand holding a wide face does
+not fit once both stand. As the demonstrator does, a leg is stood at a *staging spot* first
+(``table_block_3``, 23.5 cm from the table's centre towards either end, where nothing else
+stands), by a palm grasp 5 cm from one end (the hand clear of the table), and taken again by the
+*top grasp* (the palm on its upper end face, fingers across it), which puts it at its place from
+above. Every block of the ring is put from outside it, the base facing the ring's centre
+(:attr:`Way.toward`: one heading per place, and base relations of their own whose samplers put
+the place in reach, :meth:`EndModel.base_boxes`), and a leg only while the cross block of the next
+arch beside it is not there yet (:attr:`EndModel.in_the_way`). The first attempt, standing the
+legs directly (31 new places, 16 base relations, 64 placements), timed out at 300 s: the side
+grasps found no room between the supply's rows (16,601 IK failures).
 """
 from __future__ import annotations
 
@@ -36,11 +42,14 @@ from lamp_pddl.geometry import Pose, matrix_to_quat
 
 from lamp_pddl.domains.jenga import expert_model as em
 from lamp_pddl.domains.jenga import structures as st
-from lamp_pddl.domains.keva.slots import SYMMETRIES, lies_on, way_boxes
+from lamp_pddl.domains.keva.slots import SYMMETRIES, _overlap, lies_on, way_boxes, z_range
 
 HALF = np.array([st.BL, st.BW, st.BH]) / 2
-ARCHES = tuple(n for n in sorted(st.TEST_STRUCTURES) if n not in em.FLAT and n != "stonehenge_18")
-"""The structures with blocks on end that the model knows, by name."""
+ARCHES = tuple(n for n in sorted(st.TEST_STRUCTURES) if n not in em.FLAT)
+"""The structures with blocks on end, by name."""
+TOP = ("stonehenge_18",)
+"""Structures whose legs are stood at the staging spot and put in place by the top grasp (see
+the module doc), every block put from outside the structure (:attr:`Way.toward`)."""
 UP_FLAT = (0.0, 0.0, 1.0)
 """The world vertical in the frame of a marker lying flat."""
 
@@ -62,11 +71,16 @@ class Place:
 
 @dataclass(frozen=True, order=True)
 class Way:
-    """How a structure has a block at a place: ``flat`` or on ``end``, and the world vertical in
-    the marker frame (the marker lies flat or stands on end, as the structure's first block)."""
+    """How a structure has a block at a place: ``flat``, on ``end`` (by the side grasp) or on end
+    by the ``top`` grasp, and the world vertical in the marker frame (the marker lies flat or
+    stands on end, as the structure's first block)."""
 
     kind: str
     up: tuple[float, float, float]
+    toward: tuple[float, ...] = ()
+    """The structure's centre in the marker frame, for a structure of :data:`TOP`: the base then
+    faces it (the block is put from outside the ring, the arm over no other block); ``()``: from
+    either side."""
 
 
 def _rounded(values, digits: int) -> tuple[float, ...]:
@@ -103,11 +117,17 @@ FLAT_BASE = {base_rotation(np.array([1.0, 0.0, 0.0]), np.array(UP_FLAT)): 1,
 
 def headings(place: Place, way: Way) -> list[tuple[float, ...]]:
     """The base rotations (:func:`base_rotation`) from which a block is put at ``place`` that
-    way: facing across a flat block (its local y), or facing a wide face of a block on end (its
-    local z), from either side."""
+    way: facing across a flat block (its local y), facing a wide face of a block on end (its
+    local z, the side grasp) or across it (its local y, the top grasp: the fingers across the
+    end face), from either side, or from the side away from :attr:`Way.toward`."""
     axis = place.matrix()[:, 2 if way.kind == "end" else 1]
     axis = axis / np.linalg.norm(axis)
-    return sorted({base_rotation(s * axis, np.array(way.up)) for s in (1.0, -1.0)})
+    signs = (1.0, -1.0)
+    if way.toward:
+        inward = np.array(way.toward) - np.array(place.position)
+        inward -= (inward @ np.array(way.up)) * np.array(way.up)
+        signs = (1.0 if float(axis @ inward) > 0 else -1.0,)
+    return sorted({base_rotation(s * axis, np.array(way.up)) for s in signs})
 
 
 @dataclass(frozen=True)
@@ -115,14 +135,21 @@ class EndModel:
     """The arch structures' places beyond the flat model's (``new``, sorted, numbered after the
     flat slots), the ways of every place they use (old places included), what lies on each
     (``above``: additions for old places too), each place's level (0 on the table, else one
-    more than the highest place under it) and the base relations (``bases``: rotation ->
+    more than the highest place under it) and the base relations (``bases``: (rotation, whether
+    it puts a block from outside a structure of :data:`TOP`) ->
     base_loc number, the flat model's two first)."""
 
     new: tuple[Place, ...]
     ways: dict[Place, tuple[Way, ...]]
     above: dict[Place, tuple[Place, ...]]
     level: dict[Place, int]
-    bases: dict[tuple[float, ...], int]
+    bases: dict[tuple[tuple[float, ...], bool], int]
+    in_the_way: dict[Place, tuple[Place, ...]] = None
+    """Per place of a :data:`TOP` structure, the places of that structure (none lying on it) a
+    block at which would be in the way of the hand putting one there by the top grasp
+    (:func:`in_top_hand_room`): a ring's cross block reaches to 1.7 cm from its corner, where the
+    next arch's leg stands 3.5 cm off, and the hand over that leg's top is at the cross block's
+    height. So a ring's legs go up before the cross blocks beside them."""
 
     def number(self) -> dict[Place, int]:
         """Every place's loc_block number: the flat slots' own, then the new ones."""
@@ -139,8 +166,41 @@ class EndModel:
             for w in self.ways[p]:
                 if p in old and w == Way("flat", UP_FLAT):
                     continue  # the flat model's own placement
-                out += [(p, w, self.bases[r]) for r in headings(p, w)]
+                out += [(p, w, self.bases[(r, bool(w.toward))]) for r in headings(p, w)]
         return out
+
+    def base_boxes(self) -> dict[int, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+        """Per base relation beyond the flat model's two: the marker's position in the base frame,
+        classifier and sampler boxes (low, high, sample low, sample high). A way from either side
+        gets :func:`base_region`'s box (the marker anywhere in reach); a way toward a structure's
+        centre, the box putting its place :data:`TOP_REACH` ahead, so a ring's far places are not
+        sampled from bases parked for its near ones. A relation used both ways covers both."""
+        boxes: dict[int, list] = {}
+        toward: dict[int, list] = {}
+        rotation = {k: np.array(r).reshape(3, 3) for (r, _), k in self.bases.items()}
+        for p, w, k in self.actions():
+            if k <= len(FLAT_BASE):
+                continue
+            z = ON_END_Z if on_end(tuple(rotation[k].ravel())) else FLAT_Z
+            if not w.toward:
+                boxes.setdefault(k, []).append(in_reach_box(tuple(rotation[k].ravel())))
+                continue
+            toward.setdefault(k, []).append(rotation[k] @ np.array(p.position))  # place from marker, base frame
+        (lo, hi), (slo, shi) = TOP_REACH
+        for k, offs in sorted(toward.items()):
+            # the classifier covers each place; the sampler aims at their middle (an arch's legs
+            # and cross block), so a base parked for one leg is not parked past the other
+            mid = np.mean(offs, axis=0)
+            z = ON_END_Z if on_end(tuple(rotation[k].ravel())) else FLAT_Z
+            sample = (np.array([slo[0] - mid[0], slo[1] - mid[1], z[2]]), np.array([shi[0] - mid[0], shi[1] - mid[1], z[2]]))
+            boxes.setdefault(k, []).extend((np.array([lo[0] - o[0], lo[1] - o[1], z[0]]),
+                                            np.array([hi[0] - o[0], hi[1] - o[1], z[1]])) + sample for o in offs)
+        for (r, _), k in self.bases.items():  # a relation no placement uses (the flat model's other sides)
+            if k > len(FLAT_BASE) and k not in boxes:
+                boxes[k] = [in_reach_box(r)]
+        return {k: (np.min([b[0] for b in bs], axis=0), np.max([b[1] for b in bs], axis=0),
+                    np.min([b[2] for b in bs], axis=0), np.max([b[3] for b in bs], axis=0))
+                for k, bs in sorted(boxes.items())}
 
 
 SNAP = 0.003
@@ -148,6 +208,18 @@ SNAP = 0.003
 arch on a tower lays its cross block 2 mm above the middle block of the 24-block tower's top
 layer, and two boxes that close would overlap. The slot's sampler (its layer's rise) leaves the
 cross block 1.4-2.6 mm above the legs, within the 4 mm a placement may fall."""
+
+
+TOP_HAND_ROOM, HIGHER = 0.05, 0.005
+"""How near (m, footprint to footprint) a block whose top is more than HIGHER (m) above the top of
+the one being put by the top grasp is in the hand's way (the hand reaches about 5 cm either side
+of the tool point, 1 cm above the held block's top)."""
+
+
+def in_top_hand_room(other: Pose, pose: Pose) -> bool:
+    """Would a block at ``other`` be in the way of the hand putting one at ``pose`` by the top grasp?"""
+    return (z_range(other, HALF)[1] > z_range(pose, HALF)[1] + HIGHER
+            and _overlap(other, pose, margin=-TOP_HAND_ROOM, half=HALF))
 
 
 def _snapped(place: Place, old: list[Place]) -> Place:
@@ -161,12 +233,14 @@ def end_model() -> EndModel:
     ways: dict[Place, set[Way]] = {}
     above: dict[Place, set[Place]] = {}
     level: dict[Place, int] = {}
+    room: dict[Place, set[Place]] = {}
     for name in ARCHES:
         build, _ = st.TEST_STRUCTURES[name]
         poses = build(Pose())
         first = poses[0]
         up = _rounded(first.rotation().T @ np.array([0.0, 0.0, 1.0]), 3)
         places = [_snapped(place_of(first.inverse() @ p), old) for p in poses]
+        toward = _rounded(np.mean([(first.inverse() @ p).position for p in poses], axis=0), 3) if name in TOP else ()
         depth = [0] * len(poses)
         for i, p in enumerate(poses):  # building order: supports come first
             below = [j for j in range(len(poses)) if j != i and lies_on(p, poses[j], HALF)]
@@ -175,13 +249,21 @@ def end_model() -> EndModel:
             depth[i] = 1 + max((depth[j] for j in below), default=-1)
             for j in below:
                 above.setdefault(places[j], set()).add(places[i])
-            ways.setdefault(places[i], set()).add(Way(_kind(p), up))
+            kind = _kind(p)
+            ways.setdefault(places[i], set()).add(Way("top" if kind == "end" and toward else kind, up, toward))
+            if toward and kind == "end":
+                room.setdefault(places[i], set()).update(places[j] for j in range(len(poses))
+                                                         if j != i and in_top_hand_room(poses[j], p))
             level[places[i]] = max(level.get(places[i], 0), depth[i])
     new = tuple(sorted(set(ways) - set(old)))
-    rotations = sorted({r for p, ws in ways.items() for w in ws for r in headings(p, w)} - set(FLAT_BASE))
-    bases = dict(FLAT_BASE) | {r: k for k, r in enumerate(rotations, start=len(FLAT_BASE) + 1)}
+    flat = {(r, False): k for r, k in FLAT_BASE.items()}
+    # a base facing a ring from outside is parked for its places: its own relation, even where
+    # another structure's base faces the same way (their boxes barely meet, their samplers not)
+    keys = sorted({(r, bool(w.toward)) for p, ws in ways.items() for w in ws for r in headings(p, w)} - set(flat))
+    bases = flat | {key: k for k, key in enumerate(keys, start=len(FLAT_BASE) + 1)}
     return EndModel(new, {p: tuple(sorted(ws)) for p, ws in sorted(ways.items())},
-                    {p: tuple(sorted(a)) for p, a in sorted(above.items())}, level, bases)
+                    {p: tuple(sorted(a)) for p, a in sorted(above.items())}, level, bases,
+                    {p: tuple(sorted(r - above.get(p, set()))) for p, r in sorted(room.items())})
 
 
 CLASSIFY_ACROSS, SAMPLE_ACROSS = 0.0012, 0.0005
@@ -238,44 +320,32 @@ def on_end(rotation: tuple[float, ...]) -> bool:
     return tuple(rotation[6:]) != UP_FLAT
 
 
-def base_region(k: int, rotation: tuple[float, ...]) -> str:
-    """A ``base_loc_k`` region beyond the flat model's two: the marker in reach ahead of the base,
-    the base heading along one of its axes (rows of ``rotation``: heading, left, up)."""
-    z = (0.52, 0.56, 0.536) if on_end(rotation) else (0.44, 0.52, 0.475)
+ON_END_Z, FLAT_Z = (0.52, 0.56, 0.536), (0.44, 0.52, 0.475)
+"""The marker's height in the base frame (classifier low, high; sample) on end and lying flat."""
+TOP_REACH = (((0.50, -0.15), (0.98, 0.15)), ((0.72, -0.03), (0.88, 0.03)))
+"""Where a place put from outside a structure lies ahead of the base (m ahead, m to the left:
+classifier and sampler): Tiago reaches a standing block's top 0.55-0.88 m ahead, fingers ahead
+(the torso lifted); a ring's places beside the table's corners are 0.80 m or more from any base
+pose clear of the table."""
+
+
+def in_reach_box(rotation: tuple[float, ...]) -> tuple[np.ndarray, ...]:
+    """The marker anywhere in reach ahead of the base (classifier low, high; sampler low, high)."""
+    z = ON_END_Z if on_end(rotation) else FLAT_Z
+    return (np.array([0.30, -0.35, z[0]]), np.array([0.85, 0.35, z[1]]),
+            np.array([0.35, -0.30, z[2]]), np.array([0.80, 0.30, z[2]]))
+
+
+def base_region(k: int, rotation: tuple[float, ...], box, toward: bool = False) -> str:
+    """A ``base_loc_k`` region beyond the flat model's two: the marker in reach ahead of the base
+    (``box``: :meth:`EndModel.base_boxes`), the base heading along one of its axes (rows of
+    ``rotation``: heading, left, up); ``toward``: parked outside a ring to put a block at its places."""
+    lo, hi, slo, shi = box
+    whence = " (outside the ring, facing its centre)" if toward else ""
     return (f"  base_loc_{k}:\n"
             f"    meaning: the goal marker in reach of the base, {'on end' if on_end(rotation) else 'lying flat'}, "
-            f"the base heading {heading_text(rotation)}\n"
-            f"    position: {{low: [0.30, -0.35, {z[0]:.2f}], high: [0.85, 0.35, {z[1]:.2f}]}}\n"
-            f"    sample: {{low: [0.35, -0.30, {z[2]:.3f}], high: [0.80, 0.30, {z[2]:.3f}]}}\n"
+            f"the base heading {heading_text(rotation)}{whence}\n"
+            f"    position: {_box(lo, hi)}\n"
+            f"    sample: {_box(slo, shi)}\n"
             f"    orientation: [{_quat(rotation)}]\n"
             f"    tolerance: 0.15\n")
-
-
-SIDE_REGIONS = """\
-  base_block_2:
-    meaning: a block lying flat on the table in reach in front of the base, along the base's heading (for the side grasp)
-    position: {low: [0.50, -0.08, 0.46], high: [0.85, 0.08, 0.50]}
-    sample: {low: [0.58, -0.03, 0.475], high: [0.72, 0.03, 0.475]}
-    orientation: [0.0, 0.0, 0.0, 1.0]
-    tolerance: 0.15
-  gripper_block_3:
-    meaning: the open hand at the side grasp, palm down on the block's top face 3.5 cm from one end, fingers along it to the other end
-    grasp: none
-    position: {low: [-0.003, 0.023, 0.030], high: [0.003, 0.027, 0.040]}
-    sample: {low: [-0.0005, 0.0245, 0.0345], high: [0.0005, 0.025, 0.0355]}
-    orientation: [0.5, -0.5, 0.5, 0.5]
-    tolerance: 0.1
-  gripper_block_4:
-    meaning: the hand holds the block at the side grasp
-    grasp: holding
-    position: {low: [-0.003, 0.023, 0.030], high: [0.003, 0.027, 0.040]}
-    sample: {low: [-0.0005, 0.0245, 0.0345], high: [0.0005, 0.025, 0.0355]}
-    orientation: [0.5, -0.5, 0.5, 0.5]
-    tolerance: 0.1
-  table_block_2:
-    meaning: the block stands on end on the table (any yaw)
-    position: {low: [-0.30, -0.47, 0.3040], high: [0.30, 0.47, 0.3100]}
-    orientation: [0.0, -0.70710678, 0.0, 0.70710678]
-    turn: any
-    tolerance: 0.1
-"""

@@ -20,9 +20,9 @@ and its room-above rule covers them all (the other structures' slots stay empty)
 Hand-typing some forty slots and what lies above each would invite typos, so this module derives them
 from :mod:`structures` and prints both files; ``tests/test_expert.py`` checks the committed
 files are its output (``python -m lamp_pddl.domains.jenga.expert_model`` rewrites them). The
-structures with blocks on end (the arches; not the stonehenge) add their places, a second grasp
-and base relations about a marker on end (:mod:`end_slots`); :mod:`expert_actions` prints the
-actions of both.
+structures with blocks on end (the arches and the stonehenge) add their places, the side grasp,
+the staging spot with its two grasps, and base relations about a marker on end (:mod:`end_slots`);
+:mod:`expert_actions` prints the actions of all.
 """
 from __future__ import annotations
 
@@ -200,12 +200,15 @@ def expert_yaml() -> str:
     (:mod:`end_slots`), then every slot's (a flat slot the arches use another way too, as the
     marker's own, gets the merged region of :func:`end_slots.place_boxes`)."""
     from lamp_pddl.domains.jenga import end_slots as es
+    from lamp_pddl.domains.jenga.grasp_regions import SIDE_REGIONS
 
     slots, _ = model_slots()
     model = es.end_model()
     number = model.number()
-    out = [YAML_HEAD, es.SIDE_REGIONS]
-    out += [es.base_region(k, r) for r, k in sorted(model.bases.items(), key=lambda item: item[1]) if k > 2]
+    out = [YAML_HEAD, SIDE_REGIONS]
+    boxes = model.base_boxes()
+    out += [es.base_region(k, r, boxes[k], toward)
+            for (r, toward), k in sorted(model.bases.items(), key=lambda item: item[1]) if k > 2]
     for k, s in enumerate(slots, start=1):
         place = es.flat_place(s)
         out.append(es.place_region(k, model, place) if len(model.ways.get(place, ())) > 1 else _slot_region(k, s))

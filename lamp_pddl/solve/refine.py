@@ -95,9 +95,12 @@ class RefineConfig:
     regrasp_cell: float = 0.01
     """Placements leaving the body within this (m) of each other share one regrasp check
     (:mod:`~lamp_pddl.solve.regrasp`)."""
-    crowd_radius: float = 0.2
+    crowd_radius: float = 0.25
     """Bodies an earlier step moved to within this (m, centre to centre) of a body a failing step
-    handles crowd it: the steps are tried in another order first (:mod:`~lamp_pddl.solve.crowding`)."""
+    handles crowd it: the steps are tried in another order first (:mod:`~lamp_pddl.solve.crowding`).
+    A mobile arm's elbow swings 0.2-0.3 m to the side of the hand: the Jenga stonehenge's legs
+    stand 0.205 m from the supply block nearest them, which no palm grasp then reaches (0.2 m
+    left that order to backtracking, and the solve timed out)."""
     max_reorders: int = 12
     """Other orders offered per solve at most."""
     goal_lift: float = 0.001

@@ -159,3 +159,19 @@ def packing_one_can_refiner():
             step("lift", "gripper1", "can1", "table1"), step("place", "gripper1", "can1", "table1", "box1"),
             step("release", "gripper1", "can1", "box1"), step("retreat", "gripper1", "can1", "box1")]
     return Refiner(b, view), task, plan
+
+
+def askew_arch():
+    """The Jenga arch with its cross block turned 45 degrees on the legs: a structure the Jenga
+    expert model has no place for (its places are the test structures' block poses)."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from lamp_pddl.domains import get_domain
+    from lamp_pddl.domains.jenga import structures as st
+
+    task = get_domain("jenga").test_task("arch_3")
+    *legs, (kind, _) = task.goal.slots
+    cross = (kind, st.flat(0.0, 0.0, st.BL, np.pi / 4))
+    return replace(task, name="askew_arch_3", goal=replace(task.goal, slots=tuple(legs) + (cross,)))

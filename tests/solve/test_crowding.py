@@ -73,7 +73,7 @@ def test_an_order_the_model_does_not_admit_is_not_offered(stonehenge):
     plan = leg("plank10", 50) + leg("plank11", 51) + leg("plank2", 14) + leg("plank1", 15) + lintel
     states = [task.initial] * 36 + [_standing(task, "plank10", "plank11", "plank2", "plank1")]
     refiner = Refiner(b, view)
-    assert refiner._crowding(plan[36], states[36], states[0]) == {"plank11"}  # plank10 is 0.22 m off
+    assert refiner._crowding(plan[36], states[36], states[0]) == {"plank10", "plank11"}  # 0.22 m and less off
     assert refiner._reorder(plan, 36, states) is None
 
 

@@ -29,13 +29,15 @@ def test_a_goal_object_no_relation_names_is_an_error_naming_it():
     from lamp_pddl.solve.abstraction import TaskView
     from lamp_pddl.solve.goals import GoalTranscriptionError, transcribe
 
-    # the Jenga expert model does not know the stonehenge: of its legs it can say that they
-    # stand on end on the table, of its cross blocks nothing (every third block)
-    task = get_domain("jenga").test_task("stonehenge_18")
+    from hand_models import askew_arch
+
+    # the Jenga expert model has no place for an arch's cross block turned 45 degrees: of the
+    # legs it can say where they stand, of the cross block nothing
+    task = askew_arch()
     b = create_backend()
     b.load(task.scene)
     view = TaskView.create(load_any_model("expert:jenga"), task.scene, b.link_frames, b.grippers)
-    with pytest.raises(GoalTranscriptionError, match="block6, block9, block12, block15, block18"):
+    with pytest.raises(GoalTranscriptionError, match=r"holds for block\d+ in the goal configuration \(the model cannot say"):
         transcribe(view, task, b.forward_kinematics(np.array(task.initial.joints)), np.random.default_rng(0))
 
 

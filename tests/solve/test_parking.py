@@ -15,19 +15,20 @@ def arch():
 
 
 def _carry(step, drive: str) -> list:
-    """Pick block3 (at the supply's -y edge) in the palm grasp, then drive with it to the marker."""
-    return [step("raise_arm", "base1", "gripper1"), step("drive_to_block", "base1", "gripper1", "block3", "table1"),
-            step("approach", "base1", "gripper1", "block3", "table1", "goal1"), step("grasp", "gripper1", "block3"),
-            step("pull_up", "base1", "gripper1", "block3", "table1"),
+    """Pick block3 (at the supply's -y edge, in its column at the table's far end) in the palm
+    grasp, then drive with it to the marker."""
+    return [step("raise_arm", "base1", "gripper1"), step("drive_along_block", "base1", "gripper1", "block3", "table1"),
+            step("approach_along", "base1", "gripper1", "block3", "table1", "goal1"), step("grasp", "gripper1", "block3"),
+            step("pull_up_along", "base1", "gripper1", "block3", "table1"),
             step("lift", "base1", "gripper1", "block3", "table1", "goal1"),
             step(drive, "base1", "gripper1", "block3", "goal1")]
 
 
 def test_a_drive_into_the_table_is_blocked_after_its_tries_and_a_possible_one_refines(arch):
     b, view, task, domain, problem, step = arch
-    # base_loc_8: the arch's marker (on end at y = 0.22) ahead, the base facing +y: the base
+    # base_loc_13: the arch's marker (on end at y = 0.22) ahead, the base facing +y: the base
     # would stand 0.35-0.80 m on the marker's -y side, inside the 0.92 m wide table
-    plan = _carry(step, "drive_to_marker_8")
+    plan = _carry(step, "drive_to_marker_13")
     b.set_state(task.initial)
     refiner = Refiner(b, view)
     assert refiner.refine(plan, task.initial) is None
@@ -48,7 +49,7 @@ def test_a_drive_about_a_body_that_moves_is_never_blocked(arch):
     refiner.view, refiner._body, refiner._parked_out = view, {v: k for k, v in view.pddl_names().items()}, {}
     drive = step("drive_to_block", "base1", "gripper1", "block3", "table1")  # block3 is movable
     assert not any(refiner._parked_out_now(drive, 32, 32) for _ in range(5))
-    marker = step("drive_to_marker_8", "base1", "gripper1", "block3", "goal1")
+    marker = step("drive_to_marker_13", "base1", "gripper1", "block3", "goal1")
     assert not refiner._parked_out_now(marker, 32, 31)  # one candidate did not collide
     assert not refiner._parked_out_now(marker, 4, 4)  # too few candidates to tell
     assert [refiner._parked_out_now(marker, 32, 32) for _ in range(PARKED_OUT_TRIES)][-1]

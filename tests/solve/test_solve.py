@@ -64,14 +64,16 @@ def test_two_cans_solved_and_the_written_trajectory_passes_the_validator(model_d
 
 
 def test_a_goal_the_model_cannot_say_is_an_unsolvable_result_with_its_reason(tmp_path):
-    # the Jenga expert model does not know the stonehenge: it cannot say where the cross blocks
-    # go (tests/solve/test_goals.py); the solve says so in result.json, as for any task
-    task_file = get_domain("jenga").test_task("stonehenge_18").save(tmp_path / "task.yaml")
+    from hand_models import askew_arch
+
+    # the Jenga expert model has no place for an arch's cross block turned 45 degrees: it cannot
+    # say where it goes (tests/solve/test_goals.py); the solve says so in result.json, as for any task
+    task_file = askew_arch().save(tmp_path / "task.yaml")
     out = tmp_path / "out"
     assert main(["solve", "expert:jenga", str(task_file), "-o", str(out), "--quiet"]) == 1
     result = json.loads((out / "result.json").read_text())
-    assert result["status"] == "unsolvable" and result["n_objects"] == 18 and result["plan_length"] == 0
-    assert result["detail"].startswith("goal not expressible in the model") and "block6, block9, " in result["detail"]
+    assert result["status"] == "unsolvable" and result["n_objects"] == 3 and result["plan_length"] == 0
+    assert result["detail"].startswith("goal not expressible in the model") and "cannot say" in result["detail"]
     times = result["times"]  # the same keys as any solve's; no planning or refinement was done
     assert times["task_planning"] == times["refinement"] == 0 and 0 < times["abstraction"] <= times["total"]
     assert (out / "plan.txt").read_text() == "" and not (out / "problem.pddl").exists()

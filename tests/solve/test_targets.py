@@ -204,7 +204,11 @@ def test_hand_poses_with_the_tool_point_inside_the_table_are_left_out_and_the_pa
     block = task.initial.poses["block2"]
     approach = refiner._region_atom("gripper_block_1", refiner.gripper, "block2")
     targets = refiner._region_targets(refiner.gripper, "block2", approach, task.initial, None)
-    grasps = refiner._grasp_targets(SimpleNamespace(add_effects=()), "block2", task.initial)
+    names = view.pddl_names()  # the grasp of the palm on the top face (the model has others: the top grasp's
+    # hand is beside a lying block's end face)
+    held = SimpleNamespace(predicate=SimpleNamespace(name="gripper_block_2"), pddl=lambda: "(gripper_block_2)",
+                           objects=(SimpleNamespace(name=names[refiner.gripper]), SimpleNamespace(name=names["block2"])))
+    grasps = refiner._grasp_targets(SimpleNamespace(add_effects=(held,)), "block2", task.initial)
     for poses in (targets, grasps):
         z = np.array([p.position[2] for p in poses])
         assert len(poses) >= refiner.cfg.candidates and z.min() > top - 0.002, z.min()

@@ -95,44 +95,120 @@ relations:
     orientation: [0.0, -0.70710678, 0.0, 0.70710678]
     turn: any
     tolerance: 0.1
+  table_block_3:
+    meaning: the block stands on end at the staging spot, 23.5 cm from the table's centre towards its near or far side (the table's two halves are alike), a wide face towards that side (a smaller box than table_block_2's, deeper in height, so it wins there)
+    position: {low: [0.225, -0.010, 0.3000], high: [0.245, 0.010, 0.3120]}
+    sample: {low: [0.233, -0.002, 0.3062], high: [0.237, 0.002, 0.3068]}
+    orientation: [0.0, -0.70710678, 0.0, 0.70710678]
+    tolerance: 0.1
+  base_table_1:
+    meaning: the base parked facing the table's near or far side, on its middle line, the staging spot 0.645 m ahead (to stand a block there by the side grasp and take it again by the top grasp)
+    position: {low: [0.84, -0.05, 0.22], high: [0.92, 0.05, 0.24]}
+    sample: {low: [0.865, -0.015, 0.23], high: [0.895, 0.015, 0.23]}
+    orientation: [0.0, 0.0, 0.0, 1.0]
+    tolerance: 0.15
+  gripper_block_7:
+    meaning: the open hand palm down on the block's top face 5 cm from one end, fingers across it (to stand it at the staging spot, that end up, the hand clear of the table)
+    grasp: none
+    position: {low: [-0.053, 0.023, -0.003], high: [-0.047, 0.027, 0.003]}
+    sample: {low: [-0.0505, 0.0245, -0.0005], high: [-0.0495, 0.025, 0.0005]}
+    orientation: [0.70710678, 0.0, 0.0, 0.70710678]
+    tolerance: 0.1
+  gripper_block_8:
+    meaning: the hand holds the block at that grasp
+    grasp: holding
+    position: {low: [-0.053, 0.023, -0.003], high: [-0.047, 0.027, 0.003]}
+    sample: {low: [-0.0505, 0.0245, -0.0005], high: [-0.0495, 0.025, 0.0005]}
+    orientation: [0.70710678, 0.0, 0.0, 0.70710678]
+    tolerance: 0.1
+  gripper_block_5:
+    meaning: the open hand at the top grasp of a block on end, palm down on its upper end face, fingers across the end (along the block's width)
+    grasp: none
+    position: {low: [-0.003, 0.0845, -0.003], high: [0.003, 0.0875, 0.003]}
+    sample: {low: [-0.0005, 0.0855, -0.0005], high: [0.0005, 0.0860, 0.0005]}
+    orientation: [0.5, -0.5, -0.5, 0.5]
+    tolerance: 0.1
+  gripper_block_6:
+    meaning: the hand holds the block at the top grasp
+    grasp: holding
+    position: {low: [-0.003, 0.0845, -0.003], high: [0.003, 0.0875, 0.003]}
+    sample: {low: [-0.0005, 0.0855, -0.0005], high: [0.0005, 0.0860, 0.0005]}
+    orientation: [0.5, -0.5, -0.5, 0.5]
+    tolerance: 0.1
   base_loc_3:
     meaning: the goal marker in reach of the base, lying flat, the base heading along its -x axis
-    position: {low: [0.30, -0.35, 0.44], high: [0.85, 0.35, 0.52]}
-    sample: {low: [0.35, -0.30, 0.475], high: [0.80, 0.30, 0.475]}
+    position: {low: [0.3000, -0.3500, 0.4400], high: [0.8500, 0.3500, 0.5200]}
+    sample: {low: [0.3500, -0.3000, 0.4750], high: [0.8000, 0.3000, 0.4750]}
     orientation: [0.00000000, 0.00000000, 1.00000000, 0.00000000]
     tolerance: 0.15
   base_loc_4:
     meaning: the goal marker in reach of the base, on end, the base heading along its -y axis
-    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
-    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
+    position: {low: [0.3000, -0.3500, 0.5200], high: [0.8500, 0.3500, 0.5600]}
+    sample: {low: [0.3500, -0.3000, 0.5360], high: [0.8000, 0.3000, 0.5360]}
     orientation: [0.50000000, -0.50000000, 0.50000000, 0.50000000]
     tolerance: 0.15
   base_loc_5:
-    meaning: the goal marker in reach of the base, on end, the base heading along its -z axis
-    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
-    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
-    orientation: [0.00000000, -0.70710678, 0.00000000, 0.70710678]
+    meaning: the goal marker in reach of the base, on end, the base heading along its -y axis (outside the ring, facing its centre)
+    position: {low: [0.8200, -0.2640, 0.5200], high: [1.3000, 0.1500, 0.5600]}
+    sample: {low: [1.0400, -0.0870, 0.5360], high: [1.2000, -0.0270, 0.5360]}
+    orientation: [0.50000000, -0.50000000, 0.50000000, 0.50000000]
     tolerance: 0.15
   base_loc_6:
-    meaning: the goal marker in reach of the base, on end, the base heading along its +z axis
-    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
-    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
-    orientation: [0.70710678, 0.00000000, 0.70710678, 0.00000000]
+    meaning: the goal marker in reach of the base, on end, the base heading along (0.000, -0.500, -0.866) in its frame (outside the ring, facing its centre)
+    position: {low: [0.6906, -0.3741, 0.5200], high: [1.1707, 0.0400, 0.5600]}
+    sample: {low: [0.9107, -0.1970, 0.5360], high: [1.0707, -0.1370, 0.5360]}
+    orientation: [0.18301503, -0.68301208, 0.18301503, 0.68301208]
     tolerance: 0.15
   base_loc_7:
-    meaning: the goal marker in reach of the base, lying flat, the base heading along its +y axis
-    position: {low: [0.30, -0.35, 0.44], high: [0.85, 0.35, 0.52]}
-    sample: {low: [0.35, -0.30, 0.475], high: [0.80, 0.30, 0.475]}
-    orientation: [0.00000000, 0.00000000, -0.70710678, 0.70710678]
+    meaning: the goal marker in reach of the base, on end, the base heading along (0.000, -0.500, 0.866) in its frame (outside the ring, facing its centre)
+    position: {low: [0.7894, -0.0970, 0.5200], high: [1.2694, 0.3171, 0.5600]}
+    sample: {low: [1.0094, 0.0800, 0.5360], high: [1.1694, 0.1400, 0.5360]}
+    orientation: [0.68301208, -0.18301503, 0.68301208, 0.18301503]
     tolerance: 0.15
   base_loc_8:
+    meaning: the goal marker in reach of the base, on end, the base heading along its -z axis
+    position: {low: [0.3000, -0.3500, 0.5200], high: [0.8500, 0.3500, 0.5600]}
+    sample: {low: [0.3500, -0.3000, 0.5360], high: [0.8000, 0.3000, 0.5360]}
+    orientation: [0.00000000, -0.70710678, 0.00000000, 0.70710678]
+    tolerance: 0.15
+  base_loc_9:
+    meaning: the goal marker in reach of the base, on end, the base heading along its +z axis
+    position: {low: [0.3000, -0.3500, 0.5200], high: [0.8500, 0.3500, 0.5600]}
+    sample: {low: [0.3500, -0.3000, 0.5360], high: [0.8000, 0.3000, 0.5360]}
+    orientation: [0.70710678, 0.00000000, 0.70710678, 0.00000000]
+    tolerance: 0.15
+  base_loc_10:
+    meaning: the goal marker in reach of the base, on end, the base heading along (0.000, 0.500, -0.866) in its frame (outside the ring, facing its centre)
+    position: {low: [0.5306, -0.3171, 0.5200], high: [1.0107, 0.0970, 0.5600]}
+    sample: {low: [0.7507, -0.1401, 0.5360], high: [0.9107, -0.0801, 0.5360]}
+    orientation: [-0.18301503, -0.68301208, -0.18301503, 0.68301208]
+    tolerance: 0.15
+  base_loc_11:
+    meaning: the goal marker in reach of the base, on end, the base heading along (0.000, 0.500, 0.866) in its frame (outside the ring, facing its centre)
+    position: {low: [0.6294, -0.0400, 0.5200], high: [1.1094, 0.3741, 0.5600]}
+    sample: {low: [0.8494, 0.1371, 0.5360], high: [1.0094, 0.1971, 0.5360]}
+    orientation: [-0.68301208, -0.18301503, -0.68301208, 0.18301503]
+    tolerance: 0.15
+  base_loc_12:
+    meaning: the goal marker in reach of the base, lying flat, the base heading along its +y axis
+    position: {low: [0.3000, -0.3500, 0.4400], high: [0.8500, 0.3500, 0.5200]}
+    sample: {low: [0.3500, -0.3000, 0.4750], high: [0.8000, 0.3000, 0.4750]}
+    orientation: [0.00000000, 0.00000000, -0.70710678, 0.70710678]
+    tolerance: 0.15
+  base_loc_13:
     meaning: the goal marker in reach of the base, on end, the base heading along its +y axis
-    position: {low: [0.30, -0.35, 0.52], high: [0.85, 0.35, 0.56]}
-    sample: {low: [0.35, -0.30, 0.536], high: [0.80, 0.30, 0.536]}
+    position: {low: [0.3000, -0.3500, 0.5200], high: [0.8500, 0.3500, 0.5600]}
+    sample: {low: [0.3500, -0.3000, 0.5360], high: [0.8000, 0.3000, 0.5360]}
+    orientation: [-0.50000000, -0.50000000, -0.50000000, 0.50000000]
+    tolerance: 0.15
+  base_loc_14:
+    meaning: the goal marker in reach of the base, on end, the base heading along its +y axis (outside the ring, facing its centre)
+    position: {low: [0.5000, -0.1500, 0.5200], high: [0.9800, 0.2640, 0.5600]}
+    sample: {low: [0.7200, 0.0270, 0.5360], high: [0.8800, 0.0870, 0.5360]}
     orientation: [-0.50000000, -0.50000000, -0.50000000, 0.50000000]
     tolerance: 0.15
   loc_block_1:
-    meaning: the block stands on end (the marker on end) or lies flat (the marker lying flat) at a place of level 0, (0.000, 0.000, 0.000) m from the marker
+    meaning: the block stands on end (the marker on end) or lies flat (the marker lying flat) or stands on end (the marker on end) at a place of level 0, (0.000, 0.000, 0.000) m from the marker
     position: {low: [-0.0020, -0.0012, -0.0020], high: [0.0030, 0.0012, 0.0030]}
     sample: {low: [0.0002, -0.0005, 0.0002], high: [0.0005, 0.0005, 0.0005]}
     orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
@@ -414,66 +490,156 @@ relations:
     orientation: [-0.50000000, -0.50000000, -0.50000000, 0.50000000]
     tolerance: 0.05
   loc_block_48:
-    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.000, -0.114) m from the marker
+    meaning: the block stands on end (the marker on end) or stands on end (the marker on end) at a place of level 0, (0.000, 0.000, -0.114) m from the marker
     position: {low: [-0.0020, -0.0012, -0.1152], high: [0.0030, 0.0012, -0.1128]}
     sample: {low: [0.0002, -0.0005, -0.1145], high: [0.0008, 0.0005, -0.1135]}
     orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
     tolerance: 0.05
   loc_block_49:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.031, -0.167) m from the marker
+    position: {low: [-0.0020, 0.0294, -0.1683], high: [0.0030, 0.0318, -0.1659]}
+    sample: {low: [0.0002, 0.0301, -0.1676], high: [0.0008, 0.0311, -0.1666]}
+    orientation: [0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_50:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.031, 0.053) m from the marker
+    position: {low: [-0.0020, 0.0294, 0.0519], high: [0.0030, 0.0318, 0.0543]}
+    sample: {low: [0.0002, 0.0301, 0.0526], high: [0.0008, 0.0311, 0.0536]}
+    orientation: [-0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_51:
     meaning: the block stands on end (the marker lying flat) at a place of level 2, (0.000, 0.109, 0.121) m from the marker
     position: {low: [-0.0012, 0.1078, 0.1190], high: [0.0012, 0.1102, 0.1256]}
     sample: {low: [-0.0005, 0.1085, 0.1228], high: [0.0005, 0.1095, 0.1234]}
     orientation: [-0.50000000, -0.50000000, -0.50000000, 0.50000000]
     tolerance: 0.05
-  loc_block_50:
+  loc_block_52:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.129, -0.224) m from the marker
+    position: {low: [-0.0020, 0.1282, -0.2253], high: [0.0030, 0.1306, -0.2229]}
+    sample: {low: [0.0002, 0.1289, -0.2246], high: [0.0008, 0.1299, -0.2236]}
+    orientation: [0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_53:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.129, 0.110) m from the marker
+    position: {low: [-0.0020, 0.1282, 0.1089], high: [0.0030, 0.1306, 0.1113]}
+    sample: {low: [0.0002, 0.1289, 0.1096], high: [0.0008, 0.1299, 0.1106]}
+    orientation: [-0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_54:
     meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.140, -0.114) m from the marker
     position: {low: [-0.0020, 0.1388, -0.1152], high: [0.0030, 0.1412, -0.1128]}
     sample: {low: [0.0002, 0.1395, -0.1145], high: [0.0008, 0.1405, -0.1135]}
     orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
     tolerance: 0.05
-  loc_block_51:
+  loc_block_55:
     meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.140, 0.000) m from the marker
     position: {low: [-0.0020, 0.1388, -0.0012], high: [0.0030, 0.1412, 0.0012]}
     sample: {low: [0.0002, 0.1395, -0.0005], high: [0.0008, 0.1405, 0.0005]}
     orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
     tolerance: 0.05
-  loc_block_52:
+  loc_block_56:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.191, -0.224) m from the marker
+    position: {low: [-0.0020, 0.1894, -0.2253], high: [0.0030, 0.1918, -0.2229]}
+    sample: {low: [0.0002, 0.1901, -0.2246], high: [0.0008, 0.1911, -0.2236]}
+    orientation: [-0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_57:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.191, 0.110) m from the marker
+    position: {low: [-0.0020, 0.1894, 0.1089], high: [0.0030, 0.1918, 0.1113]}
+    sample: {low: [0.0002, 0.1901, 0.1096], high: [0.0008, 0.1911, 0.1106]}
+    orientation: [0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_58:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.289, -0.167) m from the marker
+    position: {low: [-0.0020, 0.2882, -0.1683], high: [0.0030, 0.2906, -0.1659]}
+    sample: {low: [0.0002, 0.2889, -0.1676], high: [0.0008, 0.2899, -0.1666]}
+    orientation: [-0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_59:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.289, 0.053) m from the marker
+    position: {low: [-0.0020, 0.2882, 0.0519], high: [0.0030, 0.2906, 0.0543]}
+    sample: {low: [0.0002, 0.2889, 0.0526], high: [0.0008, 0.2899, 0.0536]}
+    orientation: [0.49998900, 0.00000000, 0.00000000, 0.86603175]
+    tolerance: 0.05
+  loc_block_60:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.320, -0.114) m from the marker
+    position: {low: [-0.0020, 0.3188, -0.1152], high: [0.0030, 0.3212, -0.1128]}
+    sample: {low: [0.0002, 0.3195, -0.1145], high: [0.0008, 0.3205, -0.1135]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_61:
+    meaning: the block stands on end (the marker on end) at a place of level 0, (0.000, 0.320, 0.000) m from the marker
+    position: {low: [-0.0020, 0.3188, -0.0012], high: [0.0030, 0.3212, 0.0012]}
+    sample: {low: [0.0002, 0.3195, -0.0005], high: [0.0008, 0.3205, 0.0005]}
+    orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
+    tolerance: 0.05
+  loc_block_62:
     meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, -0.340, -0.057) m from the marker
     position: {low: [0.0890, -0.3412, -0.0582], high: [0.0948, -0.3388, -0.0558]}
     sample: {low: [0.0920, -0.3405, -0.0575], high: [0.0926, -0.3395, -0.0565]}
     orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
     tolerance: 0.05
-  loc_block_53:
+  loc_block_63:
     meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, -0.170, -0.057) m from the marker
     position: {low: [0.0890, -0.1712, -0.0582], high: [0.0948, -0.1688, -0.0558]}
     sample: {low: [0.0920, -0.1705, -0.0575], high: [0.0926, -0.1695, -0.0565]}
     orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
     tolerance: 0.05
-  loc_block_54:
-    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.000, -0.057) m from the marker
+  loc_block_64:
+    meaning: the block lies flat (the marker on end) or lies flat (the marker on end) at a place of level 1, (0.091, 0.000, -0.057) m from the marker
     position: {low: [0.0890, -0.0012, -0.0582], high: [0.0948, 0.0012, -0.0558]}
     sample: {low: [0.0920, -0.0005, -0.0575], high: [0.0926, 0.0005, -0.0565]}
     orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
     tolerance: 0.05
-  loc_block_55:
+  loc_block_65:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.080, -0.196) m from the marker
+    position: {low: [0.0890, 0.0788, -0.1968], high: [0.0948, 0.0812, -0.1944]}
+    sample: {low: [0.0920, 0.0795, -0.1961], high: [0.0926, 0.0805, -0.1951]}
+    orientation: [0.35354561, 0.61237693, 0.35354561, 0.61237693]
+    tolerance: 0.05
+  loc_block_66:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.080, 0.082) m from the marker
+    position: {low: [0.0890, 0.0788, 0.0804], high: [0.0948, 0.0812, 0.0828]}
+    sample: {low: [0.0920, 0.0795, 0.0811], high: [0.0926, 0.0805, 0.0821]}
+    orientation: [0.61237693, 0.35354561, 0.61237693, 0.35354561]
+    tolerance: 0.05
+  loc_block_67:
     meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.140, -0.057) m from the marker
     position: {low: [0.0890, 0.1388, -0.0582], high: [0.0948, 0.1412, -0.0558]}
     sample: {low: [0.0920, 0.1395, -0.0575], high: [0.0926, 0.1405, -0.0565]}
     orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
     tolerance: 0.05
-  loc_block_56:
+  loc_block_68:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.240, -0.196) m from the marker
+    position: {low: [0.0890, 0.2388, -0.1968], high: [0.0948, 0.2412, -0.1944]}
+    sample: {low: [0.0920, 0.2395, -0.1961], high: [0.0926, 0.2405, -0.1951]}
+    orientation: [0.61237693, 0.35354561, 0.61237693, 0.35354561]
+    tolerance: 0.05
+  loc_block_69:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.240, 0.082) m from the marker
+    position: {low: [0.0890, 0.2388, 0.0804], high: [0.0948, 0.2412, 0.0828]}
+    sample: {low: [0.0920, 0.2395, 0.0811], high: [0.0926, 0.2405, 0.0821]}
+    orientation: [0.35354561, 0.61237693, 0.35354561, 0.61237693]
+    tolerance: 0.05
+  loc_block_70:
+    meaning: the block lies flat (the marker on end) at a place of level 1, (0.091, 0.320, -0.057) m from the marker
+    position: {low: [0.0890, 0.3188, -0.0582], high: [0.0948, 0.3212, -0.0558]}
+    sample: {low: [0.0920, 0.3195, -0.0575], high: [0.0926, 0.3205, -0.0565]}
+    orientation: [0.00000000, 0.70710678, 0.00000000, 0.70710678]
+    tolerance: 0.05
+  loc_block_71:
     meaning: the block stands on end (the marker on end) at a place of level 2, (0.182, 0.000, -0.114) m from the marker
     position: {low: [0.1800, -0.0012, -0.1152], high: [0.1866, 0.0012, -0.1128]}
     sample: {low: [0.1838, -0.0005, -0.1145], high: [0.1844, 0.0005, -0.1135]}
     orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
     tolerance: 0.05
-  loc_block_57:
+  loc_block_72:
     meaning: the block stands on end (the marker on end) at a place of level 2, (0.182, 0.000, 0.000) m from the marker
     position: {low: [0.1800, -0.0012, -0.0012], high: [0.1866, 0.0012, 0.0012]}
     sample: {low: [0.1838, -0.0005, -0.0005], high: [0.1844, 0.0005, 0.0005]}
     orientation: [0.00000000, 0.00000000, 0.00000000, 1.00000000]
     tolerance: 0.05
-  loc_block_58:
+  loc_block_73:
     meaning: the block lies flat (the marker on end) at a place of level 3, (0.273, 0.000, -0.057) m from the marker
     position: {low: [0.2710, -0.0012, -0.0582], high: [0.2784, 0.0012, -0.0558]}
     sample: {low: [0.2756, -0.0005, -0.0575], high: [0.2762, 0.0005, -0.0565]}
