@@ -144,7 +144,7 @@ class EndModel:
     above: dict[Place, tuple[Place, ...]]
     level: dict[Place, int]
     bases: dict[tuple[tuple[float, ...], bool], int]
-    in_the_way: dict[Place, tuple[Place, ...]] = None
+    in_the_way: dict[Place, tuple[Place, ...]]
     """Per place of a :data:`TOP` structure, the places of that structure (none lying on it) a
     block at which would be in the way of the hand putting one there by the top grasp
     (:func:`in_top_hand_room`): a ring's cross block reaches to 1.7 cm from its corner, where the
@@ -173,15 +173,14 @@ class EndModel:
         """Per base relation beyond the flat model's two: the marker's position in the base frame,
         classifier and sampler boxes (low, high, sample low, sample high). A way from either side
         gets :func:`base_region`'s box (the marker anywhere in reach); a way toward a structure's
-        centre, the box putting its place :data:`TOP_REACH` ahead, so a ring's far places are not
-        sampled from bases parked for its near ones. A relation used both ways covers both."""
+        centre, boxes putting each of its places :data:`TOP_REACH` ahead and a sampler aimed at
+        their middle, so a ring's far places are not sampled from bases parked for its near ones."""
         boxes: dict[int, list] = {}
         toward: dict[int, list] = {}
         rotation = {k: np.array(r).reshape(3, 3) for (r, _), k in self.bases.items()}
         for p, w, k in self.actions():
             if k <= len(FLAT_BASE):
                 continue
-            z = ON_END_Z if on_end(tuple(rotation[k].ravel())) else FLAT_Z
             if not w.toward:
                 boxes.setdefault(k, []).append(in_reach_box(tuple(rotation[k].ravel())))
                 continue
