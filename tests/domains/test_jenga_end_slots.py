@@ -183,9 +183,15 @@ def test_the_expert_stands_a_ring_leg_at_the_staging_spot_and_puts_it_by_the_top
 
     from lamp_pddl.cli.main import main
 
-    # the stonehenge's first leg (the marker's) and the arch opposite it (two legs, a cross block)
+    # the stonehenge's first leg (the marker's) and the arch opposite it (two legs, a cross block), from
+    # the supply's two outer columns: a middle-column block's palm grasp is out of reach until a
+    # neighbour has gone, and which block Fast Downward picks first is its own choice
     ring = get_domain("jenga").test_task("stonehenge_18")
-    task = replace(ring, name="ring_arch_4", goal=replace(ring.goal, slots=tuple(ring.goal.slots[i] for i in (0, 9, 10, 11))))
+    outer = {n for n, p in ring.initial.poses.items() if n.startswith("block") and abs(p.position[0] - 1.0) > 0.1}
+    scene = replace(ring.scene, movable=tuple(m for m in ring.scene.movable if m.type != "block" or m.name in outer))
+    initial = replace(ring.initial, poses={n: p for n, p in ring.initial.poses.items() if not n.startswith("block") or n in outer})
+    task = replace(ring, name="ring_arch_4", scene=scene, initial=initial,
+                   goal=replace(ring.goal, slots=tuple(ring.goal.slots[i] for i in (0, 9, 10, 11))))
     task_file = task.save(tmp_path / "task.yaml")
     out = tmp_path / "out"
     assert main(["solve", "expert:jenga", str(task_file), "-o", str(out), "--timeout", "120", "--quiet"]) == 0
