@@ -42,7 +42,7 @@ from lamp_pddl.geometry import Pose, matrix_to_quat
 
 from lamp_pddl.domains.jenga import expert_model as em
 from lamp_pddl.domains.jenga import structures as st
-from lamp_pddl.domains.keva.slots import SYMMETRIES, _overlap, lies_on, way_boxes, z_range
+from lamp_pddl.domains.keva.slots import SYMMETRIES, footprints_overlap, lies_on, way_boxes, z_range
 
 HALF = np.array([st.BL, st.BW, st.BH]) / 2
 ARCHES = tuple(n for n in sorted(st.TEST_STRUCTURES) if n not in em.FLAT)
@@ -218,7 +218,7 @@ of the tool point, 1 cm above the held block's top)."""
 def in_top_hand_room(other: Pose, pose: Pose) -> bool:
     """Would a block at ``other`` be in the way of the hand putting one at ``pose`` by the top grasp?"""
     return (z_range(other, HALF)[1] > z_range(pose, HALF)[1] + HIGHER
-            and _overlap(other, pose, margin=-TOP_HAND_ROOM, half=HALF))
+            and footprints_overlap(other, pose, margin=-TOP_HAND_ROOM, half=HALF))
 
 
 def _snapped(place: Place, old: list[Place]) -> Place:

@@ -91,7 +91,7 @@ def _footprint(pose: Pose, half: np.ndarray = HALF) -> tuple[np.ndarray, np.ndar
     return np.asarray(pose.position[:2]), axes / np.linalg.norm(axes, axis=1, keepdims=True), half[flat_axes]
 
 
-def _overlap(a: Pose, b: Pose, margin: float = 0.001, half: np.ndarray = HALF) -> bool:
+def footprints_overlap(a: Pose, b: Pose, margin: float = 0.001, half: np.ndarray = HALF) -> bool:
     """Do two footprints overlap by more than ``margin`` along every separating axis (SAT)? (A
     negative margin: do they come within ``-margin`` of each other along every axis?)"""
     (ca, ua, ha), (cb, ub, hb) = _footprint(a, half), _footprint(b, half)
@@ -107,7 +107,7 @@ def in_hand_room(other: Pose, pose: Pose) -> bool:
     HIGHER above ``pose``'s, its footprint within HAND_ROOM of ``pose``'s? (The hand is 0.2 m
     across its fingers and holds a plank 1.7 cm above its top: a leg already standing on the
     first of two cross planks is in the way of the hand laying the second.)"""
-    return z_range(other)[1] > z_range(pose)[1] + HIGHER and _overlap(other, pose, margin=-HAND_ROOM)
+    return z_range(other)[1] > z_range(pose)[1] + HIGHER and footprints_overlap(other, pose, margin=-HAND_ROOM)
 
 
 HAND_ROOM = 0.1
@@ -120,7 +120,7 @@ HIGHER = 0.005
 def lies_on(upper: Pose, lower: Pose, half: np.ndarray = HALF) -> bool:
     """Does ``upper`` rest on ``lower`` (its bottom at ``lower``'s top, their footprints overlapping)?
     (``half``: the boxes' half extents; the Jenga model's blocks use it too.)"""
-    return abs(z_range(upper, half)[0] - z_range(lower, half)[1]) < 1e-3 and _overlap(upper, lower, half=half)
+    return abs(z_range(upper, half)[0] - z_range(lower, half)[1]) < 1e-3 and footprints_overlap(upper, lower, half=half)
 
 
 @dataclass(frozen=True)

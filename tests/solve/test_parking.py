@@ -53,3 +53,24 @@ def test_a_drive_about_a_body_that_moves_is_never_blocked(arch):
     assert not refiner._parked_out_now(marker, 32, 31)  # one candidate did not collide
     assert not refiner._parked_out_now(marker, 4, 4)  # too few candidates to tell
     assert [refiner._parked_out_now(marker, 32, 32) for _ in range(PARKED_OUT_TRIES)][-1]
+
+
+@pytest.fixture(scope="module")
+def ring():
+    return task_scene(load_any_model("expert:jenga"), get_domain("jenga").test_task("stonehenge_18"))
+
+
+@pytest.mark.parametrize("block", ["block2", "block17"])
+def test_a_drive_along_a_middle_column_block_parks_where_its_staging_grasp_is_in_reach(ring, block):
+    # the supply's middle column (x = 1.0) lies 0.185 m in from either table end, its palm
+    # grasp near one end between two neighbours' ends; base_block_2's sampler puts the block
+    # 0.56-0.62 m ahead and a little to the base's left, where the elbow passes clear of the
+    # other rows (0.58-0.72 m ahead and centred, the first row's block2 failed 60 tries of 108
+    # IK failures each: 5 drives, 12 tries after each)
+    b, view, task, _, _, step = ring
+    plan = [step("raise_arm", "base1", "gripper1"), step("drive_along_block", "base1", "gripper1", block, "table1"),
+            step("approach_stage", "base1", "gripper1", block, "table1", "goal1")]
+    b.set_state(task.initial)
+    refiner = Refiner(b, view)
+    assert refiner.refine(plan, task.initial) is not None
+    assert refiner.stats.failures.get("no sampled pose realised the step", 0) <= 2

@@ -70,9 +70,9 @@ relations:
     turn: any
     tolerance: 0.1
   base_block_2:
-    meaning: a block lying flat on the table in reach in front of the base, along the base's heading (for the side grasp)
+    meaning: a block lying flat on the table in reach in front of the base, along the base's heading, sampled 0.56-0.62 m ahead and a little to the left, where the elbow passes clear of the supply's other rows (for the side grasp and the palm grasps from a table end)
     position: {low: [0.50, -0.08, 0.46], high: [0.85, 0.08, 0.50]}
-    sample: {low: [0.58, -0.03, 0.475], high: [0.72, 0.03, 0.475]}
+    sample: {low: [0.56, 0.0, 0.475], high: [0.62, 0.08, 0.475]}
     orientation: [0.0, 0.0, 0.0, 1.0]
     tolerance: 0.15
   gripper_block_3:
@@ -102,7 +102,7 @@ relations:
     orientation: [0.0, -0.70710678, 0.0, 0.70710678]
     tolerance: 0.1
   base_table_1:
-    meaning: the base parked facing the table's near or far side, on its middle line, the staging spot 0.645 m ahead (to stand a block there by the side grasp and take it again by the top grasp)
+    meaning: the base parked facing the table's near or far side, on its middle line, the staging spot 0.645 m ahead (to stand a block there by the palm grasp near one end and take it again by the top grasp)
     position: {low: [0.84, -0.05, 0.22], high: [0.92, 0.05, 0.24]}
     sample: {low: [0.865, -0.015, 0.23], high: [0.895, 0.015, 0.23]}
     orientation: [0.0, 0.0, 0.0, 1.0]
