@@ -378,6 +378,22 @@ def test_jenga_expert_lays_no_block_under_another_so_every_block_is_laid_on_bloc
     assert all(f"(free_loc_block_{slots.index(t) + 1} ?m)" in laying for t in tower[3:])
 
 
+def test_jenga_expert_lays_no_block_beside_a_higher_one_in_the_hands_way():
+    from lamp_pddl.domains.jenga import expert_model as em
+
+    slots, above = em.model_slots()
+    room = em.hand_room(slots)
+    pyramid = em.structure_slots("pyramid_6")  # bottom row 0-2, second row 3-4 (3 on 0 and 1), top 5
+    assert pyramid[4] in room[pyramid[0]] and pyramid[3] in room[pyramid[2]]  # 3.2 cm beside, one layer up
+    assert pyramid[4] not in above[pyramid[0]] and pyramid[3] not in above[pyramid[2]]  # and on neither
+    assert not set(room[pyramid[5]]) & set(pyramid) and not any(t.z <= s.z for s in slots for t in room[s])  # only higher
+    pddl = (expert_dir("jenga") / "domain.pddl").read_text()
+    k = slots.index(pyramid[0]) + 1
+    laying = pddl[pddl.index(f"(:action place_at_slot_{k}\n"):]
+    laying = laying[:laying.index(":effect")]
+    assert f"(free_loc_block_{slots.index(pyramid[4]) + 1} ?m)" in laying
+
+
 def test_jenga_expert_names_each_block_by_its_slot_and_knows_which_slots_are_empty():
     from lamp_pddl.solve.goals import goal_configuration
 

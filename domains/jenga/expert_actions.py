@@ -39,11 +39,11 @@ PDDL_HEAD = """\
 ; table at its supply column, and across it at the placement); stood on end, by the side grasp
 ; (the base faces along it at the pick, and faces the wide face the palm holds at the
 ; placement), or, for the ring, stood at the staging spot and taken again by the top grasp. It
-; is put at a slot while the slots on it (and, by the top grasp, those in the hand's way) are
-; empty: a block under another is put first, so each is put on blocks already there; the order
-; is the planner's choice. The robot drives with the hand raised; a drive takes every other block
-; and marker out of reach (forall/when); where one stays in reach after all, the solver sees it in
-; the refined state.
+; is put at a slot while the slots on it (and, laid flat or by the top grasp, the higher ones in
+; the hand's way) are empty: a block under another is put first, so each is put on blocks
+; already there; the order is the planner's choice. The robot drives with the hand raised; a
+; drive takes every other block and marker out of reach (forall/when); where one stays in reach
+; after all, the solver sees it in the refined state.
 (define (domain jenga_expert)
  (:requirements :strips :typing :conditional-effects)
  (:types base gripper table block loc)
@@ -268,7 +268,7 @@ def _placement(k: int, level: int, way: str, base: int, above: list[int], new: b
     dele = ["(loc_block_0 ?m ?p)", f"(free_loc_block_{k} ?m)", "(base_gripper_2 ?b ?g)"] \
         + (["(table_block_0 ?t ?p)"] if on_table else [])
     where = "on the table" if on_table else f"at level {level}"
-    what = "on it or in the hand's way" if way == "top" else "on it"
+    what = "on it or in the hand's way" if way in ("flat", "top") else "on it"
     room = f", while slots {', '.join(map(str, above))} {what} are empty" if above else ""
     verb = {"flat": "lay the held block", "end": "stand the held block on end",
             "top": "stand the held block (top grasp) on end"}[way]
@@ -294,9 +294,11 @@ def expert_pddl() -> str:
            _grasp_actions("palm"), _grasp_actions("side"), _grasp_actions("stage"),
            STAGING_ACTIONS.replace("@RESETS_T@", _resets(n_locs, "p", "", "t"))]
     out += [_drive(k, g, rotation[k], n_locs) for k, g in drives]
+    hand = em.hand_room(slots)
     for k, s in enumerate(slots, start=1):
         level = round(s.z / st.BH)
-        out.append(_placement(k, level, "flat", 1 if s.across else 2, sorted(above.get(k, ())), False))
+        room = {number[es.flat_place(t)] for t in hand[s]}  # the hand's room (expert_model.in_hand_room)
+        out.append(_placement(k, level, "flat", 1 if s.across else 2, sorted(set(above.get(k, ())) | room), False))
     level = {number[p]: v for p, v in model.level.items()}
     in_the_way = {number[p]: {number[t] for t in ts} for p, ts in model.in_the_way.items()}
     for k, kind, b in sorted(placements):

@@ -8,7 +8,9 @@ location. Placements are relative to the marker (a body that never moves), so th
 not add up over a tall tower. What a placement needs is physics, not an order: a block may be
 laid at a slot only while the slots of the layer above that overlap it are empty
 (``free_loc_block_k``: "slot k of the marker is empty", true or false in the abstraction of any
-state), as a tower's side block cannot go under the middle block above it.
+state), as a tower's side block cannot go under the middle block above it, and while the higher
+slots within the hand's reach of it are empty (:func:`in_hand_room`), as the hand cannot lay a
+pyramid's bottom block beside a second-row block already there.
 
 That is also all the model says about support: every block under another must be laid first (it
 could never be laid after), so a plan reaching the goal lays each block on blocks already there
@@ -82,6 +84,24 @@ def structure_slots(name: str) -> list[Slot]:
 def is_above(upper: Slot, lower: Slot) -> bool:
     """Does ``upper`` lie on ``lower`` (the layer above, overlapping it)?"""
     return abs(upper.z - lower.z - st.BH) < 1e-3 and _overlap(lower, upper)
+
+
+PALM_HAND_ROOM, HIGHER = 0.05, 0.005
+"""How near (m, footprint to footprint) a block whose top is more than HIGHER (m) above the top
+of the one being laid is in the way of the hand laying it (the palm on its top face, the hand
+about 5 cm either side of the block)."""
+
+
+def in_hand_room(other: Slot, slot: Slot) -> bool:
+    """Would a block at ``other`` be in the way of the hand laying one at ``slot``? A pyramid's
+    second-row block, 3.2 cm beside the last slot of the bottom row, left the hand no room there
+    (96 IK failures per try); laid before it, that slot was reached at once."""
+    return other.z > slot.z + HIGHER and _overlap(slot, other, margin=-PALM_HAND_ROOM)
+
+
+def hand_room(slots: list[Slot]) -> dict[Slot, list[Slot]]:
+    """Per slot, the slots whose blocks would be in the hand's way there (:func:`in_hand_room`)."""
+    return {s: [t for t in slots if in_hand_room(t, s)] for s in slots}
 
 
 def model_slots() -> tuple[list[Slot], dict[Slot, list[Slot]]]:

@@ -24,11 +24,11 @@
 ; table at its supply column, and across it at the placement); stood on end, by the side grasp
 ; (the base faces along it at the pick, and faces the wide face the palm holds at the
 ; placement), or, for the ring, stood at the staging spot and taken again by the top grasp. It
-; is put at a slot while the slots on it (and, by the top grasp, those in the hand's way) are
-; empty: a block under another is put first, so each is put on blocks already there; the order
-; is the planner's choice. The robot drives with the hand raised; a drive takes every other block
-; and marker out of reach (forall/when); where one stays in reach after all, the solver sees it in
-; the refined state.
+; is put at a slot while the slots on it (and, laid flat or by the top grasp, the higher ones in
+; the hand's way) are empty: a block under another is put first, so each is put on blocks
+; already there; the order is the planner's choice. The robot drives with the hand raised; a
+; drive takes every other block and marker out of reach (forall/when); where one stays in reach
+; after all, the solver sees it in the refined state.
 (define (domain jenga_expert)
  (:requirements :strips :typing :conditional-effects)
  (:types base gripper table block loc)
@@ -732,143 +732,143 @@
    (forall (?o - table) (when (and (base_table_1 ?b ?o)) (and (not (base_table_1 ?b ?o)) (base_table_0 ?b ?o))))
                (not (base_loc_0 ?b ?m)) (not (base_loc_1 ?b ?m)) (not (base_loc_2 ?b ?m)) (not (base_loc_3 ?b ?m)) (not (base_loc_4 ?b ?m)) (not (base_loc_5 ?b ?m)) (not (base_loc_6 ?b ?m)) (not (base_loc_7 ?b ?m)) (not (base_loc_8 ?b ?m)) (not (base_loc_9 ?b ?m)) (not (base_loc_10 ?b ?m)) (not (base_loc_11 ?b ?m)) (not (base_loc_12 ?b ?m)) (not (base_loc_13 ?b ?m))))
 
- ; lay the held block at slot 1 (on the table), while slots 8, 9, 10, 14, 15, 16, 17, 64 on it are empty
+ ; lay the held block at slot 1 (on the table), while slots 8, 9, 10, 11, 14, 15, 16, 17, 18, 19, 20, 22, 23, 25, 26, 27, 28, 29, 30, 31, 33, 34, 35, 36, 37, 38, 40, 41, 42, 64 on it or in the hand's way are empty
  (:action place_at_slot_1
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_1 ?m) (free_loc_block_8 ?m) (free_loc_block_9 ?m) (free_loc_block_10 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_64 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_1 ?m) (free_loc_block_8 ?m) (free_loc_block_9 ?m) (free_loc_block_10 ?m) (free_loc_block_11 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m) (free_loc_block_64 ?m))
   :effect (and (loc_block_1 ?m ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_1 ?m)) (not (base_gripper_2 ?b ?g)) (not (table_block_0 ?t ?p))))
 
- ; lay the held block at slot 2 (on the table), while slots 10, 11, 12 on it are empty
+ ; lay the held block at slot 2 (on the table), while slots 8, 10, 11, 12, 13, 14, 17, 18, 19, 20, 21, 22, 23, 25, 29, 30, 31, 36, 37, 38, 42 on it or in the hand's way are empty
  (:action place_at_slot_2
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_2 ?m) (free_loc_block_10 ?m) (free_loc_block_11 ?m) (free_loc_block_12 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_2 ?m) (free_loc_block_8 ?m) (free_loc_block_10 ?m) (free_loc_block_11 ?m) (free_loc_block_12 ?m) (free_loc_block_13 ?m) (free_loc_block_14 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_21 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_25 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_2 ?m ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_2 ?m)) (not (base_gripper_2 ?b ?g)) (not (table_block_0 ?t ?p))))
 
- ; lay the held block at slot 3 (on the table), while slots 12, 13 on it are empty
+ ; lay the held block at slot 3 (on the table), while slots 11, 12, 13, 20, 21 on it or in the hand's way are empty
  (:action place_at_slot_3
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_3 ?m) (free_loc_block_12 ?m) (free_loc_block_13 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_3 ?m) (free_loc_block_11 ?m) (free_loc_block_12 ?m) (free_loc_block_13 ?m) (free_loc_block_20 ?m) (free_loc_block_21 ?m))
   :effect (and (loc_block_3 ?m ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_3 ?m)) (not (base_gripper_2 ?b ?g)) (not (table_block_0 ?t ?p))))
 
- ; lay the held block at slot 4 (on the table), while slots 9, 14, 15, 16, 17, 18 on it are empty
+ ; lay the held block at slot 4 (on the table), while slots 8, 9, 10, 11, 14, 15, 16, 17, 18, 19, 20, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_4
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_4 ?m) (free_loc_block_9 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_4 ?m) (free_loc_block_8 ?m) (free_loc_block_9 ?m) (free_loc_block_10 ?m) (free_loc_block_11 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_4 ?m ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_4 ?m)) (not (base_gripper_2 ?b ?g)) (not (table_block_0 ?t ?p))))
 
- ; lay the held block at slot 5 (on the table), while slots 9, 14, 15, 16, 17, 18 on it are empty
+ ; lay the held block at slot 5 (on the table), while slots 8, 9, 10, 11, 14, 15, 16, 17, 18, 19, 20, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_5
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_5 ?m) (free_loc_block_9 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_5 ?m) (free_loc_block_8 ?m) (free_loc_block_9 ?m) (free_loc_block_10 ?m) (free_loc_block_11 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_5 ?m ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_5 ?m)) (not (base_gripper_2 ?b ?g)) (not (table_block_0 ?t ?p))))
 
- ; lay the held block at slot 6 (on the table), while slots 15, 16, 17, 18 on it are empty
+ ; lay the held block at slot 6 (on the table), while slots 9, 14, 15, 16, 17, 18, 22, 23, 24, 26, 27, 28, 29, 31, 32, 33, 34, 35, 36, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_6
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_6 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_6 ?m) (free_loc_block_9 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_6 ?m ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_6 ?m)) (not (base_gripper_2 ?b ?g)) (not (table_block_0 ?t ?p))))
 
- ; lay the held block at slot 7 (on the table), while slots 15, 16, 17, 18 on it are empty
+ ; lay the held block at slot 7 (on the table), while slots 9, 14, 15, 16, 17, 18, 22, 23, 24, 26, 27, 28, 29, 31, 32, 33, 34, 35, 36, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_7
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_7 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_7 ?m) (free_loc_block_9 ?m) (free_loc_block_14 ?m) (free_loc_block_15 ?m) (free_loc_block_16 ?m) (free_loc_block_17 ?m) (free_loc_block_18 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_7 ?m ?p) (base_gripper_0 ?b ?g) (table_block_1 ?t ?p)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_7 ?m)) (not (base_gripper_2 ?b ?g)) (not (table_block_0 ?t ?p))))
 
- ; lay the held block at slot 8 (at level 1), while slots 19 on it are empty
+ ; lay the held block at slot 8 (at level 1), while slots 19, 20, 22, 23, 25, 26, 27, 28, 29, 30, 31, 33, 34, 35, 36, 37, 38, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_8
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_8 ?m) (free_loc_block_19 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_8 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_8 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_8 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 9 (at level 1), while slots 19, 22, 23 on it are empty
+ ; lay the held block at slot 9 (at level 1), while slots 19, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_9
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_9 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_9 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_9 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_9 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 10 (at level 1), while slots 19, 20 on it are empty
+ ; lay the held block at slot 10 (at level 1), while slots 19, 20, 22, 23, 25, 26, 27, 28, 29, 30, 31, 33, 34, 35, 36, 37, 38, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_10
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_10 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_10 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_10 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_10 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 11 (at level 1), while slots 20 on it are empty
+ ; lay the held block at slot 11 (at level 1), while slots 19, 20, 21, 22, 23, 25, 29, 30, 31, 36, 37, 38, 42 on it or in the hand's way are empty
  (:action place_at_slot_11
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_11 ?m) (free_loc_block_20 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_11 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_21 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_25 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_11 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_11 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 12 (at level 1), while slots 20, 21 on it are empty
+ ; lay the held block at slot 12 (at level 1), while slots 20, 21 on it or in the hand's way are empty
  (:action place_at_slot_12
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
   :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_12 ?m) (free_loc_block_20 ?m) (free_loc_block_21 ?m))
   :effect (and (loc_block_12 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_12 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 13 (at level 1), while slots 21 on it are empty
+ ; lay the held block at slot 13 (at level 1), while slots 20, 21 on it or in the hand's way are empty
  (:action place_at_slot_13
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_13 ?m) (free_loc_block_21 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_13 ?m) (free_loc_block_20 ?m) (free_loc_block_21 ?m))
   :effect (and (loc_block_13 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_13 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 14 (at level 1), while slots 19, 22, 23 on it are empty
+ ; lay the held block at slot 14 (at level 1), while slots 19, 20, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_14
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_14 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_14 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_14 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_14 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 15 (at level 1), while slots 19, 22, 23, 24 on it are empty
+ ; lay the held block at slot 15 (at level 1), while slots 19, 22, 23, 24, 25, 26, 27, 28, 30, 31, 32, 33, 34, 35, 37, 38, 39, 40, 41 on it or in the hand's way are empty
  (:action place_at_slot_15
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_15 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_15 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m))
   :effect (and (loc_block_15 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_15 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 16 (at level 1), while slots 19, 22, 23, 24, 47, 51 on it are empty
+ ; lay the held block at slot 16 (at level 1), while slots 19, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 47, 51 on it or in the hand's way are empty
  (:action place_at_slot_16
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_16 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_47 ?m) (free_loc_block_51 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_16 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m) (free_loc_block_47 ?m) (free_loc_block_51 ?m))
   :effect (and (loc_block_16 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_16 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 17 (at level 1), while slots 19, 22, 23, 24 on it are empty
+ ; lay the held block at slot 17 (at level 1), while slots 19, 20, 22, 23, 24, 25, 26, 28, 29, 30, 31, 32, 33, 35, 36, 37, 38, 39, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_17
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_17 ?m) (free_loc_block_19 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_17 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_17 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_17 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 18 (at level 1), while slots 22, 23, 24 on it are empty
+ ; lay the held block at slot 18 (at level 1), while slots 19, 20, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_18
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_18 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_18 ?m) (free_loc_block_19 ?m) (free_loc_block_20 ?m) (free_loc_block_22 ?m) (free_loc_block_23 ?m) (free_loc_block_24 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_18 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_18 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 19 (at level 2), while slots 25, 26, 27, 28, 29 on it are empty
+ ; lay the held block at slot 19 (at level 2), while slots 25, 26, 27, 28, 29, 30, 31, 33, 34, 35, 36, 37, 38, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_19
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_19 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_19 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_19 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_19 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 20 (at level 2)
+ ; lay the held block at slot 20 (at level 2), while slots 25, 29, 30, 31, 36, 37, 38, 42 on it or in the hand's way are empty
  (:action place_at_slot_20
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_20 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_20 ?m) (free_loc_block_25 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_20 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_20 ?m)) (not (base_gripper_2 ?b ?g))))
 
@@ -879,126 +879,126 @@
   :effect (and (loc_block_21 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_21 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 22 (at level 2), while slots 26, 27, 28, 29 on it are empty
+ ; lay the held block at slot 22 (at level 2), while slots 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_22
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_22 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_22 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_22 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_22 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 23 (at level 2), while slots 26, 27, 28, 29 on it are empty
+ ; lay the held block at slot 23 (at level 2), while slots 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_23
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_23 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_23 ?m) (free_loc_block_25 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_23 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_23 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 24 (at level 2), while slots 27, 28, 29 on it are empty
+ ; lay the held block at slot 24 (at level 2), while slots 26, 27, 28, 29, 31, 32, 33, 34, 35, 36, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_24
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_24 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_24 ?m) (free_loc_block_26 ?m) (free_loc_block_27 ?m) (free_loc_block_28 ?m) (free_loc_block_29 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_24 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_24 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 25 (at level 3), while slots 30 on it are empty
+ ; lay the held block at slot 25 (at level 3), while slots 30, 31, 33, 34, 35, 36, 37, 38, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_25
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_25 ?m) (free_loc_block_30 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_25 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_25 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_25 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 26 (at level 3), while slots 30, 31 on it are empty
+ ; lay the held block at slot 26 (at level 3), while slots 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_26
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_26 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_26 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_26 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_26 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 27 (at level 3), while slots 30, 31, 32 on it are empty
+ ; lay the held block at slot 27 (at level 3), while slots 30, 31, 32, 33, 34, 35, 37, 38, 39, 40, 41 on it or in the hand's way are empty
  (:action place_at_slot_27
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_27 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_27 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m))
   :effect (and (loc_block_27 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_27 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 28 (at level 3), while slots 30, 31, 32 on it are empty
+ ; lay the held block at slot 28 (at level 3), while slots 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_28
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_28 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_28 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_28 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_28 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 29 (at level 3), while slots 30, 31, 32 on it are empty
+ ; lay the held block at slot 29 (at level 3), while slots 30, 31, 32, 33, 35, 36, 37, 38, 39, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_29
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_29 ?m) (free_loc_block_30 ?m) (free_loc_block_31 ?m) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_29 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_29 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 30 (at level 4), while slots 33, 34, 35, 36 on it are empty
+ ; lay the held block at slot 30 (at level 4), while slots 33, 34, 35, 36, 37, 38, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_30
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_30 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_30 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_30 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_30 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 31 (at level 4), while slots 33, 34, 35, 36 on it are empty
+ ; lay the held block at slot 31 (at level 4), while slots 33, 34, 35, 36, 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_31
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_31 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_31 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_31 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_31 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 32 (at level 4), while slots 34, 35, 36 on it are empty
+ ; lay the held block at slot 32 (at level 4), while slots 33, 34, 35, 36, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_32
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_32 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_32 ?m) (free_loc_block_33 ?m) (free_loc_block_34 ?m) (free_loc_block_35 ?m) (free_loc_block_36 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_32 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_32 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 33 (at level 5), while slots 37, 38 on it are empty
+ ; lay the held block at slot 33 (at level 5), while slots 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_33
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_33 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_33 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_33 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_33 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 34 (at level 5), while slots 37, 38, 39 on it are empty
+ ; lay the held block at slot 34 (at level 5), while slots 37, 38, 39, 40, 41 on it or in the hand's way are empty
  (:action place_at_slot_34
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_34 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_34 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m))
   :effect (and (loc_block_34 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_34 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 35 (at level 5), while slots 37, 38, 39 on it are empty
+ ; lay the held block at slot 35 (at level 5), while slots 37, 38, 39, 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_35
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_35 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_35 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_35 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_35 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 36 (at level 5), while slots 37, 38, 39 on it are empty
+ ; lay the held block at slot 36 (at level 5), while slots 37, 38, 39, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_36
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
-  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m))
+  :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_1 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_36 ?m) (free_loc_block_37 ?m) (free_loc_block_38 ?m) (free_loc_block_39 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_36 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_36 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 37 (at level 6), while slots 40, 41, 42 on it are empty
+ ; lay the held block at slot 37 (at level 6), while slots 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_37
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
   :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_37 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_37 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_37 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 38 (at level 6), while slots 40, 41, 42 on it are empty
+ ; lay the held block at slot 38 (at level 6), while slots 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_38
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
   :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_38 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
   :effect (and (loc_block_38 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_38 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 39 (at level 6), while slots 40, 41, 42 on it are empty
+ ; lay the held block at slot 39 (at level 6), while slots 40, 41, 42 on it or in the hand's way are empty
  (:action place_at_slot_39
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
   :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_2 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_39 ?m) (free_loc_block_40 ?m) (free_loc_block_41 ?m) (free_loc_block_42 ?m))
@@ -1278,21 +1278,21 @@
   :effect (and (loc_block_63 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_63 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 64 (at level 1), while slots 71, 72 on it are empty from base_loc_4
+ ; lay the held block at slot 64 (at level 1), while slots 71, 72 on it or in the hand's way are empty from base_loc_4
  (:action place_at_slot_64_4
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
   :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_4 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_64 ?m) (free_loc_block_71 ?m) (free_loc_block_72 ?m))
   :effect (and (loc_block_64 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_64 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 64 (at level 1), while slots 71, 72 on it are empty from base_loc_13
+ ; lay the held block at slot 64 (at level 1), while slots 71, 72 on it or in the hand's way are empty from base_loc_13
  (:action place_at_slot_64_13
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
   :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_13 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_64 ?m) (free_loc_block_71 ?m) (free_loc_block_72 ?m))
   :effect (and (loc_block_64 ?m ?p) (base_gripper_0 ?b ?g)
                (not (loc_block_0 ?m ?p)) (not (free_loc_block_64 ?m)) (not (base_gripper_2 ?b ?g))))
 
- ; lay the held block at slot 64 (at level 1), while slots 71, 72 on it are empty from base_loc_14
+ ; lay the held block at slot 64 (at level 1), while slots 71, 72 on it or in the hand's way are empty from base_loc_14
  (:action place_at_slot_64_14
   :parameters (?b - base ?g - gripper ?p - block ?t - table ?m - loc)
   :precondition (and (gripper_block_2 ?g ?p) (base_gripper_2 ?b ?g) (base_loc_14 ?b ?m) (loc_block_0 ?m ?p) (table_block_0 ?t ?p) (free_loc_block_64 ?m) (free_loc_block_71 ?m) (free_loc_block_72 ?m))
