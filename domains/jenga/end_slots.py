@@ -209,16 +209,11 @@ layer, and two boxes that close would overlap. The slot's sampler (its layer's r
 cross block 1.4-2.6 mm above the legs, within the 4 mm a placement may fall."""
 
 
-TOP_HAND_ROOM, HIGHER = 0.05, 0.005
-"""How near (m, footprint to footprint) a block whose top is more than HIGHER (m) above the top of
-the one being put by the top grasp is in the hand's way (the hand reaches about 5 cm either side
-of the tool point, 1 cm above the held block's top)."""
-
-
 def in_top_hand_room(other: Pose, pose: Pose) -> bool:
-    """Would a block at ``other`` be in the way of the hand putting one at ``pose`` by the top grasp?"""
-    return (z_range(other, HALF)[1] > z_range(pose, HALF)[1] + HIGHER
-            and footprints_overlap(other, pose, margin=-TOP_HAND_ROOM, half=HALF))
+    """Would a block at ``other`` be in the way of the hand putting one at ``pose`` by the top
+    grasp? The flat slots' rule (:data:`expert_model.HAND_ROOM`, ``HIGHER``) on places."""
+    return (z_range(other, HALF)[1] > z_range(pose, HALF)[1] + em.HIGHER
+            and footprints_overlap(other, pose, margin=-em.HAND_ROOM, half=HALF))
 
 
 def _snapped(place: Place, old: list[Place]) -> Place:

@@ -19,9 +19,10 @@ placement once per block, or per pair of blocks (40,000 operators for an 18-bloc
 them pyramid and wall placements). A slot that is a slot of several structures is one relation,
 and its room-above rule covers them all (the other structures' slots stay empty).
 
-Hand-typing some forty slots and what lies above each would invite typos, so this module derives them
-from :mod:`structures` and prints both files; ``tests/test_expert.py`` checks the committed
-files are its output (``python -m lamp_pddl.domains.jenga.expert_model`` rewrites them). The
+Hand-typing some forty slots and what lies above each would invite typos, so this module derives
+them from :mod:`structures` and prints both files; ``tests/domains/test_jenga_expert_model.py``
+checks the committed files are its output (``python -m lamp_pddl.domains.jenga.expert_model``
+rewrites them). The
 structures with blocks on end (the arches and the stonehenge) add their places, the side grasp,
 the staging spot with its two grasps, and base relations about a marker on end (:mod:`end_slots`);
 :mod:`expert_actions` prints the actions of all.
@@ -86,17 +87,18 @@ def is_above(upper: Slot, lower: Slot) -> bool:
     return abs(upper.z - lower.z - st.BH) < 1e-3 and _overlap(lower, upper)
 
 
-PALM_HAND_ROOM, HIGHER = 0.05, 0.005
+HAND_ROOM, HIGHER = 0.05, 0.005
 """How near (m, footprint to footprint) a block whose top is more than HIGHER (m) above the top
-of the one being laid is in the way of the hand laying it (the palm on its top face, the hand
-about 5 cm either side of the block)."""
+of the one being put is in the way of the hand putting it: the hand reaches about 5 cm either
+side of the block, at the held block's top or 1 cm above it (laid flat palm down here; stood by
+the top grasp in :func:`end_slots.in_top_hand_room`)."""
 
 
 def in_hand_room(other: Slot, slot: Slot) -> bool:
     """Would a block at ``other`` be in the way of the hand laying one at ``slot``? A pyramid's
     second-row block, 3.2 cm beside the last slot of the bottom row, left the hand no room there
     (96 IK failures per try); laid before it, that slot was reached at once."""
-    return other.z > slot.z + HIGHER and _overlap(slot, other, margin=-PALM_HAND_ROOM)
+    return other.z > slot.z + HIGHER and _overlap(slot, other, margin=-HAND_ROOM)
 
 
 def hand_room(slots: list[Slot]) -> dict[Slot, list[Slot]]:
